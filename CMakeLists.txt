@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.18)
+project(photonshoot VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(PHOTONSHOOT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(TinyGLTF CONFIG REQUIRED)
+find_package(OpenEXR CONFIG REQUIRED)
+find_package(GTest REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+add_compile_options(-Wall -Wextra)
+if(PHOTONSHOOT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The renderer as a library: every .cpp under src/ but the command line's main.
+file(GLOB_RECURSE PHOTONSHOOT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
+list(REMOVE_ITEM PHOTONSHOOT_SOURCES ${CMAKE_SOURCE_DIR}/src/cli/main.cpp)
+add_library(photonshoot_core STATIC ${PHOTONSHOOT_SOURCES})
+target_include_directories(photonshoot_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(photonshoot_core PUBLIC TinyGLTF::TinyGLTF OpenEXR::OpenEXR PkgConfig::STB)
+target_compile_definitions(photonshoot_core PUBLIC PHOTONSHOOT_VERSION="${PROJECT_VERSION}")
+
+add_executable(photonshoot src/cli/main.cpp)
+target_link_libraries(photonshoot PRIVATE photonshoot_core)
+
+# The scene generator (scenes/README.md): writes scenes/*.gltf.
+add_executable(generate_scenes scenes/generate_scenes.cpp)
+target_link_libraries(generate_scenes PRIVATE photonshoot_core)
+
+# Tests: one GoogleTest binary per tests/test_*.cpp, each test a ctest entry.
+enable_testing()
+include(GoogleTest)
+file(GLOB PHOTONSHOOT_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/test_*.cpp)
+foreach(test_source ${PHOTONSHOOT_TESTS})
+  get_filename_component(test_name ${test_source} NAME_WE)
+  add_executable(${test_name} ${test_source})
+  target_link_libraries(${test_name} PRIVATE photonshoot_core GTest::gtest_main)
+  target_compile_definitions(${test_name} PRIVATE
+    PHOTONSHOOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    PHOTONSHOOT_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
+    PHOTONSHOOT_BINARY="$<TARGET_FILE:photonshoot>")
+  add_dependencies(${test_name} photonshoot)
+  gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endforeach()
+
+# Benchmarks (make bench): built here, never run by ctest.
+file(GLOB PHOTONSHOOT_BENCHES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/bench/bench_*.cpp)
+foreach(bench_source ${PHOTONSHOOT_BENCHES})
+  get_filename_component(bench_name ${bench_source} NAME_WE)
+  add_executable(${bench_name} ${bench_source})
+  target_link_libraries(${bench_name} PRIVATE photonshoot_core)
+  target_compile_definitions(${bench_name} PRIVATE PHOTONSHOOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endforeach()

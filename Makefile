@@ -1,0 +1,59 @@
+# The front door. CMake is the build; these targets are what the README shows.
+#   make run     install missing Debian packages, build (Release), render Cornell
+#   make test    build and run every test through ctest
+#   make asan    the whole test suite under AddressSanitizer + UBSan
+#   make bench   benchmarks (figures printed, never asserted)
+#   make scenes  regenerate scenes/*.gltf from scenes/generate_scenes.cpp
+
+BUILD     ?= build
+ASAN      ?= build-asan
+JOBS      ?= 2
+OUT       ?= out
+PACKAGES  := g++ make cmake pkg-config libtinygltf-dev libopenexr-dev libgtest-dev libstb-dev
+BIN       := $(BUILD)/photonshoot
+
+.PHONY: all deps build run test asan bench scenes clean
+
+all: build
+
+# Installs what is missing, and only that; says clearly why when it cannot.
+deps:
+	@missing=""; for p in $(PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  if [ "$$(id -u)" != 0 ]; then \
+	    echo "photonshoot: missing Debian packages:$$missing; run 'make deps' as root (or: sudo apt-get install$$missing)" >&2; exit 1; \
+	  fi; \
+	  echo "photonshoot: installing$$missing"; \
+	  export DEBIAN_FRONTEND=noninteractive; \
+	  { apt-get update -qq && apt-get install -y -qq --no-install-recommends $$missing; } || \
+	    { echo "photonshoot: apt-get could not install$$missing (no network or no Debian mirror?)" >&2; exit 1; }; \
+	fi
+
+$(BUILD)/CMakeCache.txt: | deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+
+build: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS)
+
+run: build
+	@mkdir -p $(OUT)
+	$(BIN) render scenes/cornell.gltf --method pt --spp 64 --width 256 --height 256 --seed 1 --out $(OUT)/cornell.exr
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+asan: deps
+	cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHOTONSHOOT_SANITIZE=ON
+	cmake --build $(ASAN) -j $(JOBS)
+	cd $(ASAN) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS)
+
+bench: build
+	bash tests/bench/run_bench.sh $(BUILD)
+
+scenes: build
+	$(BUILD)/generate_scenes scenes
+
+clean:
+	rm -rf $(BUILD) $(ASAN)

@@ -1,0 +1,2 @@
+// Scene generator (written by the foundation issue).
+int main() { return 0; }

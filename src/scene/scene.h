@@ -1,0 +1,39 @@
+// The scene as every stage sees it: world-space triangles numbered as in
+// conventions/rays-hits.md, one material each, the cameras and the warnings
+// the reader produced. Plain data; the BVH is built beside it (geometry/bvh.h).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "math/vec3.h"
+#include "scene/camera.h"
+#include "scene/material.h"
+
+namespace ps {
+
+struct Triangle {
+  std::array<Vec3, 3> p;  // world-space vertices, in the file's winding
+};
+
+struct Scene {
+  std::string path;                    // the file it was read from
+  std::vector<Triangle> triangles;     // every triangle, degenerate ones included
+  std::vector<uint32_t> material_of;   // per triangle, index into materials
+  std::vector<uint8_t> degenerate;     // per triangle: 1 when zero area (not traced)
+  std::vector<Material> materials;
+  std::vector<Camera> cameras;         // perspective cameras of the default scene, node order
+  int orthographic_cameras = 0;        // seen in the default scene (refused for rendering)
+  std::vector<std::string> warnings;   // one line each, already worded for the user
+
+  const Material& material(int32_t triangle) const { return materials[material_of[size_t(triangle)]]; }
+};
+
+// Unnormalized geometric normal cross(p1 - p0, p2 - p0): its direction is
+// the front side (counter-clockwise winding), its length twice the area.
+inline Vec3 triangle_normal(const Triangle& t) { return cross(t.p[1] - t.p[0], t.p[2] - t.p[0]); }
+inline Real triangle_area(const Triangle& t) { return Real(0.5) * length(triangle_normal(t)); }
+
+}  // namespace ps
