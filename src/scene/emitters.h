@@ -1,0 +1,36 @@
+// The scene's emitters as a table of emitting triangles, chosen in
+// proportion to their power (the photon pass's u0, equations.md "Photon
+// path as a function of its random vector"; the path tracer's light choice).
+//
+// A diffuse emitter of radiance L_e and area A emits power pi * A * L_e per
+// emitting side; luminance of that power is the selection weight.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "math/rgb.h"
+#include "scene/scene.h"
+
+namespace ps {
+
+struct EmitterTable {
+  std::vector<int32_t> triangle;   // scene triangle number of each emitter entry
+  std::vector<double> area;        // its area A
+  std::vector<double> pdf;         // probability p_l of choosing it
+  std::vector<double> cdf;         // running sum of pdf, cdf.back() == 1
+  std::vector<int32_t> entry_of;   // per scene triangle: its entry, or -1
+  double total_power = 0;          // sum of luminance(pi * A * L_e * sides)
+
+  bool empty() const { return triangle.empty(); }
+  // Entry whose cdf interval holds u in [0,1).
+  size_t pick(double u) const;
+};
+
+// Every non-degenerate triangle whose material emits. Empty when none does.
+EmitterTable build_emitter_table(const Scene& scene);
+
+// Sides an emitter radiates from: 1 (front only) or 2 (double-sided).
+inline int emitting_sides(const Material& m) { return m.double_sided ? 2 : 1; }
+
+}  // namespace ps
