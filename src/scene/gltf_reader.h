@@ -1,0 +1,25 @@
+// glTF 2.0 reader (tinygltf from Debian) following /shared/scenes.md:
+// default scene, node hierarchy and transforms, mode-4 triangles numbered as
+// in conventions/rays-hits.md, sparse accessors applied, perspective
+// cameras in node order, materials mapped to diffuse / mirror / glass /
+// emitter. Everything tinygltf does not check (ranges, finiteness, index
+// types, dangling indices, required extensions) is checked here.
+#pragma once
+
+#include <string>
+
+#include "scene/scene.h"
+
+namespace ps {
+
+// Reads a .gltf or .glb file. Throws InputError("<path>: <problem>") on
+// anything malformed or unsupported; geometry-only commands accept a scene
+// without camera or emitter.
+Scene read_gltf(const std::string& path);
+
+// What rendering needs on top: the camera `camera_index` exists and is
+// perspective, and some triangle emits. Throws InputError with the reason
+// ("<path>: no camera ...", "<path>: no emitter ...").
+void check_renderable(const Scene& scene, int camera_index);
+
+}  // namespace ps
