@@ -1,0 +1,136 @@
+// The seed paper's SPPM statistics (Section 3, Eqs. (1)-(5); Section 4.3,
+// Eq. (13)) and the standard SPPM radiance estimate, one small function per
+// equation. Readings and degenerate cases follow
+// /work/shared/paper/equations.md (quoted as "equations.md" below);
+// notes/equations.md maps every equation to its function and its tests.
+//
+// Convention: "Eq. (n)" is the seed paper's numbering. Iterations are
+// 1-based (i = 1 is the first pass), as in Knaus and Zwicker, so that
+// Eq. (13) gives R_2 = R_1 sqrt((1 + alpha) / 2). alpha must lie in (0, 1];
+// the paper uses 0.7, and alpha = 1 is the limit in which no radius shrinks.
+// Everything is double: these are accumulators (math/real.h).
+//
+// Preconditions that only a programming error can break are checked and
+// throw std::invalid_argument (a bad argument) or std::logic_error (a broken
+// invariant of the sampler), so the tests can see them; only
+// initial_radius, which sees the user's scene, throws InputError.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+
+#include "math/rgb.h"
+#include "math/vec3.h"
+
+namespace ps {
+
+// Eq. (1): N_{i+1}(S) = N_i(S) + alpha * M_i(x_i).
+// N_i: the shared region's accumulated photon count; M_i: photons that
+// landed within R_i(S) of this iteration's hit point x_i. M_i = 0 leaves N.
+double accumulated_photon_count(double N_i, double M_i, double alpha);
+
+// Eq. (2), the PPM rule (Hachisuka et al. 2008), read as in equations.md:
+//   R_{i+1}(S) = R_i(S) * sqrt( (N_i(S) + alpha M_i) / (N_i(S) + M_i) ).
+// Degenerate: N_i = M_i = 0 is 0/0; "the radius must then stay unchanged (no
+// photon, no information)", so R_i is returned. N_i, M_i must be >= 0.
+double ppm_radius_update(double R_i, double N_i, double M_i, double alpha);
+
+// The area ratio of Eq. (13): R_{i+1}^2 / R_i^2 = (i + alpha) / (i + 1),
+// independent of the photons ("the simpler iterative way" of [11]); it is
+// also the factor Eq. (4) applies to tau under this rule. i >= 1.
+double kz_area_ratio(int64_t i, double alpha);
+
+// Eq. (13) (Section 4.3, Knaus and Zwicker 2011):
+//   R_{i+1} = R_i * sqrt( (i + alpha) / (i + 1) ), i the 1-based iteration.
+// i < 1 throws std::invalid_argument.
+double kz_radius_update(double R_i, int64_t i, double alpha);
+
+// R_n after n - 1 updates by Eq. (13) from R_1, computed without iterating:
+//   R_n = R_1 * prod_{j=1}^{n-1} sqrt((j + alpha) / (j + 1))
+//       = R_1 * sqrt( Gamma(n + alpha) / (Gamma(1 + alpha) Gamma(n + 1)) ).
+// It decays like n^{-(1 - alpha)/2} and never reaches 0. n >= 1.
+double kz_radius_closed_form(double R_1, int64_t n, double alpha);
+
+// Radius floor (equations.md, Eq. (4): "the radius is bounded below by a
+// positive floor"), as a fraction of the initial radius R_0.
+// 1e-6 never binds in a real run: Eq. (13) reaches R_0 * 1e-6 only after
+// about 10^40 iterations (R_n / R_1 ~ n^{-0.15}), and the PPM rule shrinks
+// no faster. Yet it keeps R^2 (and pi R^2 in the radiance estimate) far
+// above float and double underflow for any scene with R_0 > 1e-13, so
+// Eq. (4)'s ratio and the hit-point tree's squared radii stay defined.
+constexpr double kRadiusFloorFraction = 1e-6;
+
+// The positive lower bound of every gather radius of a run started at R_0.
+// R_0 must be > 0 and finite.
+double radius_floor(double R_0);
+// max(R, floor): the radius clamped to the floor.
+double floor_radius(double R, double R_floor);
+
+// Eq. (5), one photon's term of the iteration flux (Eq. (3) is its case
+// F = 1, uniform photon shooting):
+//   f_r(x_i, w_i, w_p) * phi_p(x_p, w_p) / F(P)
+// with the path's weight inv_F = 1 / F(P) (UPS: 1; RAPT: visible uniform
+// paths / all uniform paths; the paper: f / (M(P) U(P))). The caller sums
+// these over the M_i photons of the iteration, and multiplies the sum once
+// by the eye path's throughput up to the hit point (equations.md, Eq. (3));
+// that product is the phi_i given to update_pixel_statistics.
+// A chain state always has F(P) > 0 (equations.md, Eq. (5): "assert it"),
+// so inv_F must be finite and > 0; anything else throws std::logic_error.
+inline Rgb photon_flux_contribution(const Rgb& f_r, const Rgb& phi_p, double inv_F) {
+  if (!(inv_F > 0) || !std::isfinite(inv_F))
+    throw std::logic_error("Eq. (5): photon path weight 1/F(P) must be finite and > 0");
+  return f_r * phi_p * inv_F;
+}
+
+// Eq. (4): tau_{i+1}(S) = (tau_i(S) + phi_i) * (R_{i+1}(S) / R_i(S))^2,
+// the ratio taken before squaring (equations.md). R_i > 0 is required (the
+// radius floor guarantees it); R_i <= 0 throws std::logic_error.
+Rgb shared_flux_update(const Rgb& tau_i, const Rgb& phi_i, double R_next, double R_i);
+
+// Standard SPPM radiance estimate (not numbered in the paper):
+//   L(S) = tau(S) / (pi R(S)^2 N_paths),
+// N_paths counting every recorded photon path, including those that hit
+// nothing. R = 0 or N_paths = 0 (nothing gathered yet) gives black;
+// negative values throw std::invalid_argument.
+Rgb sppm_radiance(const Rgb& tau, double R, double N_paths);
+
+// Initial gather radius R_0 (equations.md, "visibility radius"): four pixel
+// footprints, R_0 = 4 * (mean extent of the hit points' bounding box) /
+// sqrt(pixels), the default of LuxRender's SPPM. It is also the fixed
+// visibility radius r_vis of Section 4.3 and the d of Eq. (8).
+// pixels < 1, or a negative or non-finite extent, throws
+// std::invalid_argument. A box of zero mean extent (no hit point, or all
+// hit points at one place) gives no scale and R_0 = 0 would make every
+// estimate 0/0: that is the scene's and camera's fault, so it throws
+// InputError (the caller prefixes the scene's file name, or avoids it with
+// an explicit radius).
+double initial_radius(const Vec3& bbox_extent, int64_t pixels);
+
+// How the shared radius shrinks each iteration.
+enum class RadiusRule {
+  kz,   // Eq. (13), the paper's rule for rendering (Section 4.3)
+  ppm,  // Eq. (2), implemented for comparison
+};
+
+// One pixel's shared statistics over all iterations (pbrt's SPPMPixel, in
+// the paper's symbols).
+struct SppmPixelStats {
+  double R = 0;  // R_i(S), shared radius: Eq. (2) or Eq. (13)
+  double N = 0;  // N_i(S), accumulated photon count: Eq. (1)
+  Rgb tau;       // tau_i(S), shared accumulated flux: Eq. (4)
+};
+
+// Applies iteration i's update (i 1-based) to s, given M_i (photons within
+// s.R of this iteration's hit point) and phi_i (their Eq. (5) sum times the
+// eye path's throughput):
+//   N by Eq. (1); R by Eq. (13) (kz) or Eq. (2) (ppm), then clamped to
+//   R_floor; tau by Eq. (4) with the new radius.
+// Under kz the radius shrinks every iteration whether or not photons
+// arrived (Knaus-Zwicker: the radius sequence is fixed in advance). Under
+// ppm, M_i = 0 leaves R unchanged (ratio N/N, or the 0/0 guard); under
+// both, M_i = 0 leaves N unchanged. Requires s.R > 0, R_floor > 0, i >= 1.
+void update_pixel_statistics(SppmPixelStats& s, double M_i, const Rgb& phi_i, RadiusRule rule,
+                             int64_t i, double alpha, double R_floor);
+
+}  // namespace ps

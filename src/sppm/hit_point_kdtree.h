@@ -1,0 +1,174 @@
+// Kd-tree over one iteration's SPPM hit points, each with its own gather
+// radius (Mitsuba's point kd-tree shape, style.md; pbrt's SPPM asks the same
+// questions of a hash grid).
+//
+// Nodes live in one array in depth-first order: a node's first child
+// follows it, the second is found by index. Each node splits its points at
+// the median along the largest axis of their bounds (std::nth_element,
+// ties broken by hit point number, so one input gives one tree), down to
+// leaves of at most kLeafSize points. Every node keeps the bounds of its
+// points and the largest radius r_max in its subtree; a query q reaches
+// into a subtree only if q lies within r_max of those bounds, i.e. inside
+// the bounds inflated by r_max.
+//
+// Containment is the closed ball: q is within r of p when |q - p| <= r, so
+// a point exactly on the radius counts (pbrt's SPPM does the same), and a
+// hit point of radius 0 still receives a photon landing exactly on it.
+// The one definition is in_ball() below, in Real arithmetic; brute force
+// with in_ball() gives exactly the tree's answers, because the pruning test
+// is in_ball() itself applied to the nearest point of a node's bounds (see
+// the .cpp).
+//
+// Positions and radii are Real (float), like every position in the
+// renderer: the photon's landing point arrives as Real, and the radius
+// compare costs one float multiply. The SPPM statistics keep R in double
+// (paper/sppm_equations.h); rounding R to Real is monotone, so a visibility
+// radius r_vis >= every R_j in double stays >= every radius here.
+//
+// Four queries, one traversal: for_each_containing (which hit points
+// receive a photon landing at q: Eq. (3)'s "within R_i(S)"), any_containing
+// (the same, stopping at the first), for_each_within (the hit points within
+// a fixed distance d: Eq. (8)'s neighbours) and any_within (is any hit
+// point within the fixed visibility radius: U(p), Section 4.3). Callbacks
+// are templates, inlined into the traversal: no std::function in the
+// photon pass's inner loop.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <vector>
+
+#include "math/vec3.h"
+
+namespace ps {
+
+// The containment rule of every query: q within distance r of p, closed.
+inline bool in_ball(const Vec3& q, const Vec3& p, Real r) {
+  return length_squared(q - p) <= r * r;
+}
+
+class HitPointKdTree {
+ public:
+  // Scanning a leaf's contiguous points is cheaper than another level of
+  // box tests: of 4, 8, 16 and 32, 16 was fastest for 307K hit points and
+  // pixel-sized radii (1M photon queries in about 0.35 s).
+  static constexpr uint32_t kLeafSize = 16;
+
+  HitPointKdTree() = default;  // the empty tree: every query finds nothing
+  HitPointKdTree(const std::vector<Vec3>& positions, const std::vector<Real>& radii) {
+    build(positions, radii);
+  }
+
+  // Builds over hit points j = 0 .. n-1 at positions[j] with radii[j],
+  // replacing the old tree (its memory is reused). Positions must be
+  // finite, radii finite and >= 0, the two vectors of one size (fewer than
+  // 2^32 points); otherwise std::invalid_argument.
+  void build(const std::vector<Vec3>& positions, const std::vector<Real>& radii);
+
+  // New radii for the same hit points (radii[j] for point j): recomputes
+  // the subtree maxima without rebuilding. SPPM shrinks the radii after
+  // each photon pass; the tree is rebuilt when the hit points change.
+  void refit_radii(const std::vector<Real>& radii);
+
+  // Calls visit(j), j the uint32_t hit point number, for every hit point
+  // with q within its own radius r_j of p_j.
+  template <typename Visit>
+  void for_each_containing(const Vec3& q, Visit&& visit) const {
+    traverse(q, OwnRadii{}, [&](uint32_t j) { visit(j); return false; });
+  }
+  // Whether some hit point j has q within r_j of p_j; stops at the first.
+  bool any_containing(const Vec3& q) const {
+    return traverse(q, OwnRadii{}, [](uint32_t) { return true; });
+  }
+
+  // Calls visit(j) for every hit point j within distance d of q (d >= 0).
+  template <typename Visit>
+  void for_each_within(const Vec3& q, Real d, Visit&& visit) const {
+    traverse(q, FixedRadius{checked_radius(d)}, [&](uint32_t j) { visit(j); return false; });
+  }
+  // Whether some hit point lies within distance r of q (r >= 0); stops at
+  // the first.
+  bool any_within(const Vec3& q, Real r) const {
+    return traverse(q, FixedRadius{checked_radius(r)}, [](uint32_t) { return true; });
+  }
+
+  size_t size() const { return points_.size(); }
+  bool empty() const { return points_.empty(); }
+  size_t node_count() const { return nodes_.size(); }
+
+ private:
+  struct Node {
+    Vec3 lo, hi;      // bounds of the subtree's points (not inflated)
+    Real r_max = 0;   // largest radius in the subtree
+    uint32_t offset = 0;  // leaf: first of its points; interior: second child
+    uint32_t count = 0;   // leaf: its number of points (> 0); interior: 0
+  };
+  struct Point {  // in tree order: a leaf's points are contiguous
+    Vec3 p;
+    Real r;
+    uint32_t index;  // the hit point's number j
+  };
+
+  // Which radius a query compares against: each point's own (with the
+  // subtree maximum for pruning), or one radius for all.
+  struct OwnRadii {
+    Real node(const Node& n) const { return n.r_max; }
+    Real point(const Point& p) const { return p.r; }
+  };
+  struct FixedRadius {
+    Real r;
+    Real node(const Node&) const { return r; }
+    Real point(const Point&) const { return r; }
+  };
+
+  static Real checked_radius(Real r) {
+    if (!(r >= 0)) throw std::invalid_argument("hit point kd-tree: query radius must be >= 0");
+    return r;
+  }
+
+  // Whether a subtree can hold a point within `reach` of q: in_ball() with
+  // the point of the subtree's bounds nearest to q.
+  static bool may_reach(const Vec3& q, const Node& n, Real reach) {
+    return in_ball(q, min(max(q, n.lo), n.hi), reach);
+  }
+
+  // The one traversal: calls visit(j) for every point j with
+  // in_ball(q, p_j, reach.point(j)), in tree order, until visit returns
+  // true ("stop"). Returns whether it stopped.
+  template <typename Reach, typename Visit>
+  bool traverse(const Vec3& q, const Reach& reach, Visit&& visit) const;
+
+  uint32_t build_node(uint32_t begin, uint32_t end, std::vector<uint32_t>& order,
+                      const std::vector<Vec3>& positions, const std::vector<Real>& radii);
+
+  std::vector<Node> nodes_;
+  std::vector<Point> points_;
+};
+
+template <typename Reach, typename Visit>
+bool HitPointKdTree::traverse(const Vec3& q, const Reach& reach, Visit&& visit) const {
+  if (nodes_.empty()) return false;
+  // Median splits halve every node, so depth <= log2(2^32 / kLeafSize) < 32;
+  // only second children wait on the stack.
+  uint32_t stack[64];
+  int top = 0;
+  uint32_t n = 0;
+  for (;;) {
+    const Node& node = nodes_[n];
+    if (may_reach(q, node, reach.node(node))) {
+      if (node.count == 0) {
+        stack[top++] = node.offset;
+        n = n + 1;
+        continue;
+      }
+      for (uint32_t k = node.offset, end = node.offset + node.count; k < end; ++k) {
+        const Point& pt = points_[k];
+        if (in_ball(q, pt.p, reach.point(pt)) && visit(pt.index)) return true;
+      }
+    }
+    if (top == 0) return false;
+    n = stack[--top];
+  }
+}
+
+}  // namespace ps

@@ -1,0 +1,294 @@
+// The hit point kd-tree against brute force: every query's set of hit
+// points must be exactly the set a loop over all points finds, on random
+// inputs and on the degenerate ones (empty, single, coincident, radius 0,
+// points exactly on the radius).
+#include "sppm/hit_point_kdtree.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+#include "math/rng.h"
+
+namespace ps {
+namespace {
+
+// The containment rule written out again (closed ball, Real arithmetic,
+// the same order of operations as in_ball), so the tree is checked against
+// the definition, not against itself.
+bool contains(const Vec3& p, Real r, const Vec3& q) {
+  Real dx = q.x - p.x, dy = q.y - p.y, dz = q.z - p.z;
+  return dx * dx + dy * dy + dz * dz <= r * r;
+}
+
+struct HitPoints {
+  std::vector<Vec3> p;
+  std::vector<Real> r;
+};
+
+std::vector<uint32_t> brute_containing(const HitPoints& h, const Vec3& q) {
+  std::vector<uint32_t> out;
+  for (uint32_t j = 0; j < h.p.size(); ++j)
+    if (contains(h.p[j], h.r[j], q)) out.push_back(j);
+  return out;
+}
+
+std::vector<uint32_t> brute_within(const HitPoints& h, const Vec3& q, Real d) {
+  std::vector<uint32_t> out;
+  for (uint32_t j = 0; j < h.p.size(); ++j)
+    if (contains(h.p[j], d, q)) out.push_back(j);
+  return out;
+}
+
+// The tree's answers, sorted (the tree visits in its own order). Visiting
+// a point twice would show up as a duplicate and fail the comparison.
+std::vector<uint32_t> tree_containing(const HitPointKdTree& t, const Vec3& q) {
+  std::vector<uint32_t> out;
+  t.for_each_containing(q, [&](uint32_t j) { out.push_back(j); });
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<uint32_t> tree_within(const HitPointKdTree& t, const Vec3& q, Real d) {
+  std::vector<uint32_t> out;
+  t.for_each_within(q, d, [&](uint32_t j) { out.push_back(j); });
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+Vec3 random_point(Rng& rng, Real lo, Real hi) {
+  Real s = hi - lo;
+  return {lo + s * rng.uniform(), lo + s * rng.uniform(), lo + s * rng.uniform()};
+}
+
+// 10^4 hit points: a uniform cloud, a dense cluster, and a flat sheet (a
+// wall seen by the camera), with radii over two decades and a few zeros.
+HitPoints random_hit_points(uint64_t seed) {
+  Rng rng(seed);
+  HitPoints h;
+  for (int k = 0; k < 10000; ++k) {
+    Vec3 p;
+    if (k % 3 == 0) p = random_point(rng, 0, 1);
+    else if (k % 3 == 1) p = Vec3(0.3f, 0.6f, 0.2f) + random_point(rng, -0.02f, 0.02f);
+    else p = Vec3(rng.uniform(), rng.uniform(), 0.75f);
+    Real u = rng.uniform();
+    h.p.push_back(p);
+    h.r.push_back(k % 97 == 0 ? Real(0) : Real(0.001) + Real(0.08) * u * u * u);
+  }
+  return h;
+}
+
+// Queries: random in a box a little larger than the points', and at the
+// hit points themselves (where radius-0 points must be found).
+std::vector<Vec3> random_queries(const HitPoints& h, uint64_t seed, int count) {
+  Rng rng(seed);
+  std::vector<Vec3> q;
+  for (int k = 0; k < count; ++k) {
+    if (k % 4 == 0) q.push_back(h.p[rng.next_u32() % h.p.size()]);
+    else q.push_back(random_point(rng, -0.1f, 1.1f));
+  }
+  return q;
+}
+
+TEST(HitPointKdTree, RandomContainingMatchesBruteForce) {
+  HitPoints h = random_hit_points(1);
+  HitPointKdTree tree(h.p, h.r);
+  ASSERT_EQ(tree.size(), h.p.size());
+  size_t found = 0, mismatches = 0, any_mismatches = 0;
+  for (const Vec3& q : random_queries(h, 2, 10000)) {
+    std::vector<uint32_t> want = brute_containing(h, q);
+    if (tree_containing(tree, q) != want) ++mismatches;
+    if (tree.any_containing(q) != !want.empty()) ++any_mismatches;
+    found += want.size();
+  }
+  EXPECT_EQ(mismatches, 0u);
+  EXPECT_EQ(any_mismatches, 0u);
+  EXPECT_GT(found, 10000u);  // the queries do hit something: the test is not vacuous
+}
+
+TEST(HitPointKdTree, RandomWithinMatchesBruteForce) {
+  HitPoints h = random_hit_points(3);
+  HitPointKdTree tree(h.p, h.r);
+  std::vector<Vec3> queries = random_queries(h, 4, 10000);
+  const Real distances[] = {0, 0.005f, 0.03f, 0.2f};
+  size_t found = 0, mismatches = 0, any_mismatches = 0, any_true = 0;
+  for (size_t k = 0; k < queries.size(); ++k) {
+    Real d = distances[k % 4];
+    std::vector<uint32_t> want = brute_within(h, queries[k], d);
+    if (tree_within(tree, queries[k], d) != want) ++mismatches;
+    bool any = tree.any_within(queries[k], d);
+    if (any != !want.empty()) ++any_mismatches;
+    any_true += any;
+    found += want.size();
+  }
+  EXPECT_EQ(mismatches, 0u);
+  EXPECT_EQ(any_mismatches, 0u);
+  EXPECT_GT(found, 10000u);
+  EXPECT_GT(any_true, 1000u);
+  EXPECT_LT(any_true, queries.size());  // and some find nothing
+}
+
+TEST(HitPointKdTree, PointExactlyOnTheRadiusCounts) {
+  // 1^2 = 1 and 3^2 + 4^2 = 5^2 are exact in float.
+  HitPoints h;
+  h.p = {Vec3(0, 0, 0), Vec3(10, 0, 0)};
+  h.r = {1, 5};
+  // Embed them among far-away points so the pruning of inner nodes is
+  // exercised too, not only a single leaf.
+  Rng rng(5);
+  for (int k = 0; k < 500; ++k) {
+    h.p.push_back(random_point(rng, 100, 200));
+    h.r.push_back(1);
+  }
+  for (size_t n : {size_t(2), h.p.size()}) {
+    HitPoints sub{{h.p.begin(), h.p.begin() + long(n)}, {h.r.begin(), h.r.begin() + long(n)}};
+    HitPointKdTree tree(sub.p, sub.r);
+    EXPECT_EQ(tree_containing(tree, Vec3(1, 0, 0)), std::vector<uint32_t>{0});
+    EXPECT_EQ(tree_containing(tree, Vec3(0, -1, 0)), std::vector<uint32_t>{0});
+    EXPECT_TRUE(tree_containing(tree, Vec3(next_up(1), 0, 0)).empty());
+    EXPECT_EQ(tree_containing(tree, Vec3(13, 4, 0)), std::vector<uint32_t>{1});
+    EXPECT_TRUE(tree_containing(tree, Vec3(13, next_up(4), 0)).empty());
+    EXPECT_TRUE(tree.any_containing(Vec3(7, 0, 4)));  // (-3, 0, 4) from point 1
+    // Fixed radius: q = (3, 4, 0) is exactly 5 from point 0 and 7.6 from point 1.
+    EXPECT_EQ(tree_within(tree, Vec3(3, 4, 0), 5), std::vector<uint32_t>{0});
+    EXPECT_TRUE(tree_within(tree, Vec3(3, 4, 0), next_down(5)).empty());
+    EXPECT_TRUE(tree.any_within(Vec3(3, 4, 0), 5));
+    EXPECT_FALSE(tree.any_within(Vec3(3, 4, 0), next_down(5)));
+    // The brute force agrees on all of them.
+    EXPECT_EQ(brute_containing(sub, Vec3(1, 0, 0)), std::vector<uint32_t>{0});
+    EXPECT_TRUE(brute_within(sub, Vec3(3, 4, 0), next_down(5)).empty());
+  }
+}
+
+TEST(HitPointKdTree, EmptyTreeFindsNothing) {
+  HitPointKdTree default_tree;
+  HitPointKdTree built(std::vector<Vec3>{}, std::vector<Real>{});
+  for (const HitPointKdTree* t : {&default_tree, &built}) {
+    EXPECT_TRUE(t->empty());
+    EXPECT_EQ(t->node_count(), 0u);
+    EXPECT_TRUE(tree_containing(*t, Vec3(0, 0, 0)).empty());
+    EXPECT_TRUE(tree_within(*t, Vec3(0, 0, 0), 1e30f).empty());
+    EXPECT_FALSE(t->any_containing(Vec3(0, 0, 0)));
+    EXPECT_FALSE(t->any_within(Vec3(0, 0, 0), 1e30f));
+  }
+  built.refit_radii({});
+  EXPECT_FALSE(built.any_within(Vec3(0, 0, 0), 1));
+}
+
+TEST(HitPointKdTree, SinglePoint) {
+  HitPointKdTree tree({Vec3(1, 2, 3)}, {0.5f});
+  EXPECT_EQ(tree.node_count(), 1u);
+  EXPECT_EQ(tree_containing(tree, Vec3(1, 2, 3.5f)), std::vector<uint32_t>{0});
+  EXPECT_TRUE(tree_containing(tree, Vec3(1, 2, 3.6f)).empty());
+  EXPECT_TRUE(tree.any_within(Vec3(1, 2, 5), 2));
+  EXPECT_FALSE(tree.any_within(Vec3(1, 2, 5), 1.9f));
+}
+
+TEST(HitPointKdTree, CoincidentPointsWithDifferentRadii) {
+  // 1000 hit points at one place, radius j / 1000: a query at distance d
+  // finds exactly those with r_j >= d, each once.
+  HitPoints h;
+  for (int j = 0; j < 1000; ++j) {
+    h.p.push_back(Vec3(0.25f, 0.5f, 0.75f));
+    h.r.push_back(Real(j) / 1000);
+  }
+  HitPointKdTree tree(h.p, h.r);
+  // Median splits still halve (by hit point number): a complete tree.
+  size_t leaves = 1;
+  while (1000 > leaves * HitPointKdTree::kLeafSize) leaves *= 2;
+  EXPECT_EQ(tree.node_count(), 2 * leaves - 1);
+  for (Real d : {0.0f, 0.1f, 0.5f, 0.999f, 1.5f}) {
+    Vec3 q(0.25f + d, 0.5f, 0.75f);
+    std::vector<uint32_t> want = brute_containing(h, q);
+    EXPECT_EQ(tree_containing(tree, q), want) << "d = " << d;
+    EXPECT_EQ(tree_within(tree, q, d), brute_within(h, q, d)) << "d = " << d;
+  }
+  EXPECT_EQ(tree_containing(tree, Vec3(0.25f, 0.5f, 0.75f)).size(), 1000u);
+  EXPECT_EQ(tree_containing(tree, Vec3(0.25f, 0.5f, 0.75f + 0.5f)).size(), 500u);
+  EXPECT_TRUE(tree_containing(tree, Vec3(0.25f, 0.5f, 0.75f + 1.5f)).empty());
+}
+
+TEST(HitPointKdTree, AllPointsIdentical) {
+  HitPoints h{std::vector<Vec3>(777, Vec3(-3, 0, 8)), std::vector<Real>(777, 0.125f)};
+  HitPointKdTree tree(h.p, h.r);
+  std::vector<uint32_t> all(777);
+  for (uint32_t j = 0; j < 777; ++j) all[j] = j;
+  EXPECT_EQ(tree_containing(tree, Vec3(-3, 0.125f, 8)), all);
+  EXPECT_TRUE(tree_containing(tree, Vec3(-3, next_up(0.125f), 8)).empty());
+  EXPECT_EQ(tree_within(tree, Vec3(-3, 0, 8), 0), all);
+}
+
+TEST(HitPointKdTree, RadiusZeroPointsOnlyAtTheirPosition) {
+  HitPoints h = random_hit_points(6);
+  std::fill(h.r.begin(), h.r.end(), Real(0));
+  HitPointKdTree tree(h.p, h.r);
+  size_t mismatches = 0, found = 0;
+  for (uint32_t j = 0; j < h.p.size(); j += 7) {
+    std::vector<uint32_t> at = tree_containing(tree, h.p[j]);
+    if (at != brute_containing(h, h.p[j])) ++mismatches;
+    found += std::count(at.begin(), at.end(), j);
+    Vec3 beside(next_up(h.p[j].x), h.p[j].y, h.p[j].z);
+    if (tree_containing(tree, beside) != brute_containing(h, beside)) ++mismatches;
+    if (tree.any_containing(beside)) ++mismatches;  // no other point sits there
+  }
+  EXPECT_EQ(mismatches, 0u);
+  EXPECT_EQ(found, (h.p.size() + 6) / 7);
+}
+
+TEST(HitPointKdTree, RefitAfterShrinkingAgreesWithRebuild) {
+  HitPoints h = random_hit_points(8);
+  HitPointKdTree refit(h.p, h.r);
+  Rng rng(9);
+  for (int round = 0; round < 3; ++round) {
+    // Shrink like SPPM does, and grow a few to check the maxima rise too.
+    for (size_t j = 0; j < h.r.size(); ++j)
+      h.r[j] *= (j % 50 == 0) ? Real(3) : Real(0.5) + Real(0.5) * rng.uniform();
+    refit.refit_radii(h.r);
+    HitPointKdTree rebuilt(h.p, h.r);
+    size_t mismatches = 0, found = 0;
+    for (const Vec3& q : random_queries(h, 10 + round, 3000)) {
+      std::vector<uint32_t> want = brute_containing(h, q);
+      if (tree_containing(refit, q) != want) ++mismatches;
+      if (tree_containing(rebuilt, q) != want) ++mismatches;
+      if (refit.any_containing(q) != !want.empty()) ++mismatches;
+      found += want.size();
+    }
+    EXPECT_EQ(mismatches, 0u) << "round " << round;
+    EXPECT_GT(found, 1000u) << "round " << round;
+  }
+}
+
+TEST(HitPointKdTree, SameInputSameVisitingOrder) {
+  HitPoints h = random_hit_points(11);
+  HitPointKdTree a(h.p, h.r), b;
+  b.build(h.p, h.r);
+  b.build(h.p, h.r);  // rebuilding reuses the tree and gives the same one
+  ASSERT_EQ(a.node_count(), b.node_count());
+  for (const Vec3& q : random_queries(h, 12, 500)) {
+    std::vector<uint32_t> va, vb;
+    a.for_each_within(q, 0.1f, [&](uint32_t j) { va.push_back(j); });
+    b.for_each_within(q, 0.1f, [&](uint32_t j) { vb.push_back(j); });
+    ASSERT_EQ(va, vb);
+  }
+}
+
+TEST(HitPointKdTree, BadInputThrows) {
+  Real nan = std::numeric_limits<Real>::quiet_NaN();
+  HitPointKdTree tree;
+  EXPECT_THROW(tree.build({Vec3(0, 0, 0)}, {}), std::invalid_argument);
+  EXPECT_THROW(tree.build({Vec3(nan, 0, 0)}, {1}), std::invalid_argument);
+  EXPECT_THROW(tree.build({Vec3(0, 0, 0)}, {-1}), std::invalid_argument);
+  EXPECT_THROW(tree.build({Vec3(0, 0, 0)}, {kInfinity}), std::invalid_argument);
+  tree.build({Vec3(0, 0, 0), Vec3(1, 0, 0)}, {1, 1});
+  EXPECT_THROW(tree.refit_radii({1}), std::invalid_argument);
+  EXPECT_THROW(tree.refit_radii({1, nan}), std::invalid_argument);
+  EXPECT_THROW(tree.any_within(Vec3(0, 0, 0), -1), std::invalid_argument);
+  EXPECT_THROW(tree.for_each_within(Vec3(0, 0, 0), nan, [](uint32_t) {}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace ps
