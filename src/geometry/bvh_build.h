@@ -1,0 +1,42 @@
+// Building the BVH's flat node array (pbrt-v3 section 4.3): binned SAH over
+// triangle centroids, then depth-first layout in which a node's first child
+// follows it and the second child is found by offset.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "geometry/aabb.h"
+#include "scene/scene.h"
+
+namespace ps {
+
+// 32 bytes: two nodes per 64-byte cache line.
+struct BvhNode {
+  Aabb bounds;
+  uint32_t offset = 0;  // leaf: first triangle (tree order); interior: index of the second child
+  uint16_t count = 0;   // triangles in a leaf; 0 marks an interior node
+  uint8_t axis = 0;     // interior: split axis; the ray's sign on it picks the nearer child
+  uint8_t unused = 0;
+};
+static_assert(sizeof(BvhNode) == 32, "BvhNode should stay 32 bytes");
+
+constexpr int kBvhMaxLeafTriangles = 4;
+// Traversal keeps one deferred node per level, in a fixed stack of this size.
+constexpr int kBvhStackSize = 64;
+
+struct BvhTree {
+  std::vector<BvhNode> nodes;       // empty when there is nothing to trace
+  std::vector<uint32_t> triangles;  // scene triangle numbers in tree order (leaves index this)
+};
+
+// Builds over the scene triangles listed in `numbers` (each must have a
+// finite, nonzero normal: has_unit_normal). Deterministic: the same input
+// gives the same tree.
+BvhTree build_bvh(const Scene& scene, const std::vector<uint32_t>& numbers);
+
+// Depth of the tree (a single leaf is depth 1); the traversal stack needs
+// depth - 1 entries.
+int bvh_depth(const std::vector<BvhNode>& nodes);
+
+}  // namespace ps

@@ -1,0 +1,23 @@
+#include "geometry/trace_batch.h"
+
+#include <chrono>
+
+namespace ps {
+
+TraceStats trace_batch(const Bvh& bvh, const std::vector<Ray>& rays, std::vector<HitRecord>* out) {
+  out->assign(rays.size(), HitRecord());
+  TraceStats stats;
+  stats.rays = rays.size();
+  auto start = std::chrono::steady_clock::now();
+  for (size_t i = 0; i < rays.size(); ++i) {
+    Hit hit;
+    bool found = bvh.intersect(rays[i], &hit);
+    (*out)[i] = to_record(hit, found);
+    stats.hits += found ? 1 : 0;
+  }
+  auto stop = std::chrono::steady_clock::now();
+  stats.trace_seconds = std::chrono::duration<double>(stop - start).count();
+  return stats;
+}
+
+}  // namespace ps

@@ -1,0 +1,23 @@
+// Tracing a list of rays through the BVH, timed: the CLI's trace-rays
+// command and bench_trace share it.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "geometry/bvh.h"
+#include "geometry/ray.h"
+#include "io/rays_hits.h"
+
+namespace ps {
+
+struct TraceStats {
+  size_t rays = 0;
+  size_t hits = 0;
+  double trace_seconds = 0;  // wall time (steady_clock) of the closest-hit queries
+};
+
+// Closest hit of every ray, in order, into *out (resized to rays.size()).
+TraceStats trace_batch(const Bvh& bvh, const std::vector<Ray>& rays, std::vector<HitRecord>* out);
+
+}  // namespace ps

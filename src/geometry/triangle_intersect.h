@@ -1,0 +1,117 @@
+// The watertight ray-triangle test (Woop, Benthin and Wald 2013, "Watertight
+// Ray/Triangle Intersection"; as in pbrt-v3 section 3.6.2 and pbrt-v4
+// section 6.5.3), written once for closest-hit and any-hit queries, and the
+// filling of a Hit from its result.
+//
+// The ray is mapped once to a space where it starts at the origin and runs
+// along +z (translate, permute, shear). The triangle's projection on the xy
+// plane then contains the origin exactly when the three 2D edge functions
+// have one sign. Two triangles sharing an edge compute that edge's function
+// from the same two vertices, so a ray through the edge can never slip
+// between them. A ray that lies in the triangle's plane (det == 0) misses.
+//
+// Hits are accepted on tmin <= t <= tmax (both inclusive,
+// conventions/rays-hits.md) and only when t is also conservatively greater
+// than 0 (pbrt's deltaT bound), which rejects a hit on the surface the ray
+// starts from.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "geometry/hit.h"
+#include "geometry/ray.h"
+#include "math/vec3.h"
+#include "scene/scene.h"
+
+namespace ps {
+
+// A ray in the form the test uses; built once per ray.
+struct WatertightRay {
+  Vec3 o;
+  int kx = 0, ky = 1, kz = 2;  // cyclic permutation: kz is the axis of the largest |d|
+  Real sx = 0, sy = 0, sz = 1;  // shear that maps the permuted direction to (0, 0, 1)
+};
+
+// False (nothing to trace) when the direction is zero or not finite:
+// the shear divides by the largest direction component.
+bool make_watertight_ray(const Ray& ray, WatertightRay* out);
+
+struct TriangleHit {
+  Real t = kInfinity;
+  Real b0 = 0, b1 = 0, b2 = 0;  // p = b0 p0 + b1 p1 + b2 p2
+};
+
+// Triangles the tests can trace: the scene reader's degenerate flag aside,
+// the geometric normal must be finite and nonzero in float, so that every
+// hit has a unit normal (fill_hit divides by its length).
+bool has_unit_normal(const Triangle& tri);
+
+// Unit geometric normal, front side by winding; requires has_unit_normal.
+Vec3 unit_normal(const Triangle& tri);
+
+// The hit of the ray on the triangle with tmin <= t <= tmax, if any.
+// Inline: it is the innermost loop of every traversal.
+inline bool intersect_triangle(const WatertightRay& r, Real tmin, Real tmax, const Triangle& tri,
+                               TriangleHit* hit) {
+  // Vertices relative to the ray origin, permuted; x and y sheared now, z
+  // only once the edge tests have passed (Woop et al. Sec. 3).
+  Vec3 a = tri.p[0] - r.o, b = tri.p[1] - r.o, c = tri.p[2] - r.o;
+  Real az = a[r.kz], bz = b[r.kz], cz = c[r.kz];
+  Real ax = a[r.kx] + r.sx * az, ay = a[r.ky] + r.sy * az;
+  Real bx = b[r.kx] + r.sx * bz, by = b[r.ky] + r.sy * bz;
+  Real cx = c[r.kx] + r.sx * cz, cy = c[r.ky] + r.sy * cz;
+
+  // Edge functions: e0 for edge b-c, e1 for c-a, e2 for a-b (the weights of a, b, c).
+  Real e0 = bx * cy - by * cx;
+  Real e1 = cx * ay - cy * ax;
+  Real e2 = ax * by - ay * bx;
+  // Exactly zero in float may be a rounded nonzero: decide the sign of a ray
+  // through an edge or vertex in double, where these products are exact.
+  if (e0 == 0 || e1 == 0 || e2 == 0) {
+    e0 = Real(double(bx) * double(cy) - double(by) * double(cx));
+    e1 = Real(double(cx) * double(ay) - double(cy) * double(ax));
+    e2 = Real(double(ax) * double(by) - double(ay) * double(bx));
+  }
+  // No backface culling: both all-negative and all-positive count.
+  if ((e0 < 0 || e1 < 0 || e2 < 0) && (e0 > 0 || e1 > 0 || e2 > 0)) return false;
+  Real det = e0 + e1 + e2;
+  if (det == 0) return false;  // the ray lies in the triangle's plane
+
+  // Scaled distance t * det; a sign different from det's means t <= 0,
+  // which the deltaT test below would reject anyway: skip the divisions.
+  az *= r.sz;
+  bz *= r.sz;
+  cz *= r.sz;
+  Real t_scaled = e0 * az + e1 * bz + e2 * cz;
+  if (det < 0 ? t_scaled >= 0 : t_scaled <= 0) return false;
+  // Divisions, not a reciprocal: 1/det overflows for a ray nearly in the
+  // plane, while each ratio below stays finite (|e_i| <= |det|, |t_scaled| <= |det| max|z|).
+  Real t = t_scaled / det;
+  if (!(t >= tmin && t <= tmax)) return false;
+
+  // Conservative bound on the error of t (pbrt-v3 section 3.9.6): a hit
+  // closer than it may lie on the ray's own surface.
+  Real max_z = std::max(std::abs(az), std::max(std::abs(bz), std::abs(cz)));
+  Real max_x = std::max(std::abs(ax), std::max(std::abs(bx), std::abs(cx)));
+  Real max_y = std::max(std::abs(ay), std::max(std::abs(by), std::abs(cy)));
+  Real max_e = std::max(std::abs(e0), std::max(std::abs(e1), std::abs(e2)));
+  Real delta_z = gamma(3) * max_z;
+  Real delta_x = gamma(5) * (max_x + max_z);
+  Real delta_y = gamma(5) * (max_y + max_z);
+  Real delta_e = 2 * (gamma(2) * max_x * max_y + delta_y * max_x + delta_x * max_y);
+  Real delta_t = 3 * (gamma(3) * max_e * max_z + delta_e * max_z + delta_z * max_e) / std::abs(det);
+  if (t <= delta_t) return false;
+
+  hit->t = t;
+  hit->b0 = e0 / det;
+  hit->b1 = e1 / det;
+  hit->b2 = e2 / det;
+  return true;
+}
+
+// Position, error bound and normal of a hit on triangle `number`, shared
+// by the BVH and the brute-force queries so that both fill the same bits.
+void fill_hit(const Triangle& tri, int32_t number, const TriangleHit& th, Hit* hit);
+
+}  // namespace ps

@@ -1,0 +1,136 @@
+#include "io/rays_hits.h"
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <limits>
+
+#include "util/error.h"
+
+namespace ps {
+
+// The files hold IEEE-754 binary32 values; the bytes are assembled in
+// little-endian order by hand below, so the host's byte order does not matter.
+static_assert(std::numeric_limits<float>::is_iec559 && sizeof(float) == 4, "float must be IEEE binary32");
+
+namespace {
+
+uint32_t load_u32(const unsigned char* b) {
+  return uint32_t(b[0]) | (uint32_t(b[1]) << 8) | (uint32_t(b[2]) << 16) | (uint32_t(b[3]) << 24);
+}
+
+void store_u32(uint32_t v, unsigned char* b) {
+  b[0] = (unsigned char)(v & 0xffu);
+  b[1] = (unsigned char)((v >> 8) & 0xffu);
+  b[2] = (unsigned char)((v >> 16) & 0xffu);
+  b[3] = (unsigned char)((v >> 24) & 0xffu);
+}
+
+float load_f32(const unsigned char* b) {
+  uint32_t u = load_u32(b);
+  float f;
+  std::memcpy(&f, &u, sizeof f);
+  return f;
+}
+
+void store_f32(float f, unsigned char* b) {
+  uint32_t u;
+  std::memcpy(&u, &f, sizeof u);
+  store_u32(u, b);
+}
+
+std::vector<unsigned char> read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) throw InputError(path + ": cannot open file");
+  std::streamoff size = in.tellg();
+  if (size < 0) throw InputError(path + ": cannot read file");
+  std::vector<unsigned char> bytes(static_cast<size_t>(size));
+  in.seekg(0);
+  if (!bytes.empty() && !in.read(reinterpret_cast<char*>(bytes.data()), size)) {
+    throw InputError(path + ": cannot read file");
+  }
+  return bytes;
+}
+
+void write_file(const std::string& path, const std::vector<unsigned char>& bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw RunError(path + ": cannot open file for writing");
+  out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+  out.close();
+  if (!out) throw RunError(path + ": write failed");
+}
+
+void check_size(const std::string& path, size_t size, size_t record, const char* what) {
+  if (size % record != 0) {
+    throw InputError(path + ": size " + std::to_string(size) + " is not a multiple of " + std::to_string(record) +
+                     " bytes (" + what + ")");
+  }
+}
+
+}  // namespace
+
+std::vector<Ray> read_rays(const std::string& path) {
+  std::vector<unsigned char> bytes = read_file(path);
+  check_size(path, bytes.size(), kRayRecordBytes, "8 float32 per ray");
+  std::vector<Ray> rays(bytes.size() / kRayRecordBytes);
+  for (size_t i = 0; i < rays.size(); ++i) {
+    const unsigned char* b = bytes.data() + i * kRayRecordBytes;
+    float v[8];
+    for (int k = 0; k < 8; ++k) v[k] = load_f32(b + 4 * k);
+    Ray& r = rays[i];
+    r.o = Vec3(v[0], v[1], v[2]);
+    r.d = Vec3(v[3], v[4], v[5]);
+    r.tmin = v[6];
+    r.tmax = v[7];
+    std::string ray = path + ": ray " + std::to_string(i);
+    if (!is_finite(r.o)) throw InputError(ray + " has a non-finite origin");
+    if (!is_finite(r.d) || (r.d.x == 0 && r.d.y == 0 && r.d.z == 0)) {
+      throw InputError(ray + " has a zero or non-finite direction");
+    }
+    if (std::isnan(r.tmin) || std::isnan(r.tmax)) throw InputError(ray + " has a NaN tmin or tmax");
+  }
+  return rays;
+}
+
+void write_rays(const std::string& path, const std::vector<Ray>& rays) {
+  std::vector<unsigned char> bytes(rays.size() * kRayRecordBytes);
+  for (size_t i = 0; i < rays.size(); ++i) {
+    const Ray& r = rays[i];
+    const float v[8] = {r.o.x, r.o.y, r.o.z, r.d.x, r.d.y, r.d.z, r.tmin, r.tmax};
+    for (int k = 0; k < 8; ++k) store_f32(v[k], bytes.data() + i * kRayRecordBytes + 4 * k);
+  }
+  write_file(path, bytes);
+}
+
+std::vector<HitRecord> read_hits(const std::string& path) {
+  std::vector<unsigned char> bytes = read_file(path);
+  check_size(path, bytes.size(), kHitRecordBytes, "float32 t and int32 triangle per hit");
+  std::vector<HitRecord> hits(bytes.size() / kHitRecordBytes);
+  for (size_t i = 0; i < hits.size(); ++i) {
+    const unsigned char* b = bytes.data() + i * kHitRecordBytes;
+    hits[i].t = load_f32(b);
+    hits[i].triangle = int32_t(load_u32(b + 4));
+  }
+  return hits;
+}
+
+void write_hits(const std::string& path, const std::vector<HitRecord>& hits) {
+  std::vector<unsigned char> bytes(hits.size() * kHitRecordBytes);
+  for (size_t i = 0; i < hits.size(); ++i) {
+    unsigned char* b = bytes.data() + i * kHitRecordBytes;
+    store_f32(hits[i].t, b);
+    store_u32(uint32_t(hits[i].triangle), b + 4);
+  }
+  write_file(path, bytes);
+}
+
+HitRecord to_record(const Hit& hit, bool found) {
+  HitRecord r;
+  if (found) {
+    r.t = hit.t;
+    r.triangle = hit.triangle;
+  }
+  return r;
+}
+
+}  // namespace ps

@@ -1,0 +1,376 @@
+// The BVH against brute force on synthetic scenes (bit for bit), the shape
+// of the built tree, the tie rule, and watertightness of closed meshes.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "geometry/aabb.h"
+#include "geometry/bvh.h"
+#include "geometry/bvh_build.h"
+#include "geometry/triangle_intersect.h"
+#include "math/rng.h"
+#include "synthetic_scenes.h"
+
+namespace ps {
+namespace {
+
+using test::add_triangle;
+using test::Mesh;
+using test::uniform_in_box;
+using test::uniform_on_sphere;
+
+uint32_t bits(Real v) {
+  uint32_t u;
+  std::memcpy(&u, &v, sizeof u);
+  return u;
+}
+
+bool same_bits(const Vec3& a, const Vec3& b) {
+  return bits(a.x) == bits(b.x) && bits(a.y) == bits(b.y) && bits(a.z) == bits(b.z);
+}
+
+Aabb scene_bounds(const Scene& s) {
+  Aabb b;
+  for (const Triangle& t : s.triangles) {
+    for (const Vec3& p : t.p) b.grow(p);
+  }
+  if (b.empty()) {
+    b.grow(Vec3(0, 0, 0));
+    b.grow(Vec3(1, 1, 1));
+  }
+  return b;
+}
+
+struct Comparison {
+  int rays = 0, hits = 0, mismatches = 0;
+  std::string first_mismatch;
+};
+
+// Random rays from around the scene in random directions; one in ten gets a
+// random finite [tmin, tmax]. Everything the two queries return must agree.
+Comparison compare_with_brute_force(const Scene& scene, int rays, uint64_t seed) {
+  Bvh bvh(scene);
+  Aabb b = scene_bounds(scene);
+  Vec3 margin = b.extent() * Real(0.2);
+  Rng rng(seed);
+  Comparison c;
+  for (int i = 0; i < rays; ++i) {
+    Ray ray;
+    ray.o = uniform_in_box(rng, b.lo - margin, b.hi + margin);
+    ray.d = uniform_on_sphere(rng);
+    if (i % 10 == 0) {
+      Real size = length(b.extent());
+      ray.tmin = rng.uniform() * size * Real(0.5);
+      ray.tmax = ray.tmin + rng.uniform() * size;
+    }
+    Hit h_bvh, h_brute;
+    bool f_bvh = bvh.intersect(ray, &h_bvh);
+    bool f_brute = intersect_brute_force(scene, ray, &h_brute);
+    bool o_bvh = bvh.occluded(ray);
+    bool o_brute = occluded_brute_force(scene, ray);
+    bool same = f_bvh == f_brute && o_bvh == f_bvh && o_brute == f_brute;
+    if (same && f_bvh) {
+      same = h_bvh.triangle == h_brute.triangle && bits(h_bvh.t) == bits(h_brute.t) &&
+             bits(h_bvh.b0) == bits(h_brute.b0) && bits(h_bvh.b1) == bits(h_brute.b1) &&
+             bits(h_bvh.b2) == bits(h_brute.b2) && same_bits(h_bvh.p, h_brute.p) &&
+             same_bits(h_bvh.p_error, h_brute.p_error) && same_bits(h_bvh.ng, h_brute.ng) &&
+             h_bvh.t >= ray.tmin && h_bvh.t <= ray.tmax;
+    }
+    ++c.rays;
+    c.hits += f_brute ? 1 : 0;
+    if (!same) {
+      if (c.mismatches == 0) {
+        c.first_mismatch = "ray " + std::to_string(i) + ": bvh " + std::to_string(h_bvh.triangle) + " t=" +
+                           std::to_string(h_bvh.t) + " brute " + std::to_string(h_brute.triangle) + " t=" +
+                           std::to_string(h_brute.t) + " occluded bvh/brute " + std::to_string(o_bvh) + "/" +
+                           std::to_string(o_brute);
+      }
+      ++c.mismatches;
+    }
+  }
+  return c;
+}
+
+// Copies of a few triangles, exact and with rotated vertex order, plus
+// coplanar overlapping ones: many exact ties and near-ties in t.
+Scene make_coincident_scene() {
+  Scene s;
+  s.path = "coincident";
+  Rng rng(5);
+  for (int group = 0; group < 20; ++group) {
+    Vec3 a = uniform_in_box(rng, {0, 0, 0}, {1, 1, 1});
+    Vec3 b = a + uniform_on_sphere(rng) * Real(0.3);
+    Vec3 c = a + uniform_on_sphere(rng) * Real(0.3);
+    for (int copy = 0; copy < 6; ++copy) {
+      if (copy % 3 == 0) add_triangle(&s, a, b, c);
+      if (copy % 3 == 1) add_triangle(&s, b, c, a);
+      if (copy % 3 == 2) add_triangle(&s, c, b, a);  // reversed winding
+    }
+    // Same plane, shifted inside it: overlaps the copies.
+    Vec3 shift = (b - a) * Real(0.25) + (c - a) * Real(0.1);
+    add_triangle(&s, a + shift, b + shift, c + shift);
+  }
+  return s;
+}
+
+Scene make_scene_with_degenerates() {
+  Scene s = test::make_triangle_soup(300, Real(0.1), 9);
+  Rng rng(10);
+  for (int i = 0; i < 100; ++i) {
+    Vec3 a = uniform_in_box(rng, {0, 0, 0}, {1, 1, 1});
+    Vec3 d = uniform_on_sphere(rng) * Real(0.1);
+    // The reader flags these; the collinear one may keep a tiny nonzero
+    // float area, and must be left out all the same.
+    if (i % 3 == 0) add_triangle(&s, a, a, a);              // a point
+    if (i % 3 == 1) add_triangle(&s, a, a + d, a + d * 2);  // collinear
+    if (i % 3 == 2) add_triangle(&s, a, a + d, a);          // repeated vertex
+    s.degenerate.back() = 1;
+    add_triangle(&s, a, a + Vec3(0.05f, 0, 0), a + Vec3(0, 0.05f, 0.01f));  // a real one after it
+  }
+  return s;
+}
+
+TEST(Bvh, SyntheticScenesHaveTheExpectedShape) {
+  // Guards the generators the other tests rely on: outward windings, closed.
+  for (const Mesh& m : {test::make_icosphere(3), test::make_box_mesh({-1, -2, -3}, {4, 5, 6})}) {
+    Vec3 center;
+    for (const Vec3& v : m.vertices) center += v / Real(m.vertices.size());
+    for (const auto& f : m.faces) {
+      Triangle t{{m.vertices[f[0]], m.vertices[f[1]], m.vertices[f[2]]}};
+      EXPECT_GT(dot(triangle_normal(t), (t.p[0] + t.p[1] + t.p[2]) / 3 - center), 0);
+    }
+  }
+  EXPECT_EQ(test::make_icosphere(3).faces.size(), 1280u);
+  EXPECT_EQ(test::make_icosphere(3).vertices.size(), 642u);  // V - E + F = 2: closed
+}
+
+TEST(Bvh, MatchesBruteForceOnTriangleSoup) {
+  Scene s = test::make_triangle_soup(2000, Real(0.05), 1);
+  Comparison c = compare_with_brute_force(s, 25000, 100);
+  EXPECT_EQ(c.mismatches, 0) << c.first_mismatch;
+  EXPECT_GT(c.hits, c.rays / 10);
+}
+
+TEST(Bvh, MatchesBruteForceOnClosedBox) {
+  Scene s = test::scene_of(test::make_box_mesh({-1, -2, -3}, {4, 5, 6}));
+  Comparison c = compare_with_brute_force(s, 25000, 101);
+  EXPECT_EQ(c.mismatches, 0) << c.first_mismatch;
+  EXPECT_GT(c.hits, c.rays / 2);
+}
+
+TEST(Bvh, MatchesBruteForceOnIcosphere) {
+  Scene s = test::scene_of(test::make_icosphere(3));
+  Comparison c = compare_with_brute_force(s, 25000, 102);
+  EXPECT_EQ(c.mismatches, 0) << c.first_mismatch;
+  EXPECT_GT(c.hits, c.rays / 5);
+}
+
+TEST(Bvh, MatchesBruteForceOnCoincidentAndOverlappingTriangles) {
+  Scene s = make_coincident_scene();
+  Comparison c = compare_with_brute_force(s, 15000, 103);
+  EXPECT_EQ(c.mismatches, 0) << c.first_mismatch;
+  EXPECT_GT(c.hits, c.rays / 20);
+}
+
+TEST(Bvh, MatchesBruteForceWithDegenerateTriangles) {
+  Scene s = make_scene_with_degenerates();
+  size_t flagged = 0;
+  for (uint8_t d : s.degenerate) flagged += d;
+  ASSERT_EQ(flagged, 100u);
+  Bvh bvh(s);
+  EXPECT_EQ(bvh.triangle_count(), s.triangles.size() - flagged);
+  Comparison c = compare_with_brute_force(s, 10000, 104);
+  EXPECT_EQ(c.mismatches, 0) << c.first_mismatch;
+  EXPECT_GT(c.hits, c.rays / 10);
+}
+
+TEST(Bvh, DegenerateTrianglesAreNeverHitAndKeepTheNumbering) {
+  // A degenerate triangle flagged by the reader, even one with a nonzero
+  // float area, is left out; the triangle after it keeps number 1.
+  Scene s;
+  add_triangle(&s, {0, 0, 0}, {1, 0, 0}, {0, 1, 0});
+  s.degenerate[0] = 1;
+  add_triangle(&s, {0, 0, 1}, {1, 0, 1}, {0, 1, 1});
+  // Not flagged, but its normal underflows in float: left out too.
+  add_triangle(&s, {0, 0, 2}, {1e-30f, 0, 2}, {0, 1e-30f, 2});
+  s.degenerate[2] = 0;
+  Bvh bvh(s);
+  EXPECT_EQ(bvh.triangle_count(), 1u);
+  Ray up;
+  up.o = Vec3(0.1f, 0.1f, -1);
+  up.d = Vec3(0, 0, 1);
+  Hit h;
+  ASSERT_TRUE(bvh.intersect(up, &h));
+  EXPECT_EQ(h.triangle, 1);
+  EXPECT_EQ(h.t, 2.0f);
+  ASSERT_TRUE(intersect_brute_force(s, up, &h));
+  EXPECT_EQ(h.triangle, 1);
+}
+
+TEST(Bvh, EmptySceneMisses) {
+  Scene s;
+  Bvh bvh(s);
+  EXPECT_EQ(bvh.node_count(), 0u);
+  EXPECT_EQ(bvh.triangle_count(), 0u);
+  Comparison c = compare_with_brute_force(s, 1000, 105);
+  EXPECT_EQ(c.mismatches, 0) << c.first_mismatch;
+  EXPECT_EQ(c.hits, 0);
+  Ray r;
+  r.d = Vec3(0, 0, 1);
+  Hit h;
+  EXPECT_FALSE(bvh.intersect(r, &h));
+  EXPECT_FALSE(bvh.occluded(r));
+  // All triangles degenerate: the same empty tree.
+  Scene only_degenerate;
+  add_triangle(&only_degenerate, {0, 0, 0}, {1, 1, 1}, {2, 2, 2});
+  EXPECT_EQ(Bvh(only_degenerate).node_count(), 0u);
+}
+
+TEST(Bvh, TiesGoToTheLowerTriangleNumber) {
+  // Ten exact copies: all centroids coincide, so the build halves them
+  // into several leaves, and every ray meets all ten at the same t.
+  Scene s;
+  add_triangle(&s, {5, 5, 5}, {6, 5, 5}, {5, 6, 5});  // elsewhere: number 0
+  for (int i = 0; i < 10; ++i) add_triangle(&s, {0, 0, 0}, {1, 0, 0}, {0, 1, 0});
+  Bvh bvh(s);
+  ASSERT_GT(bvh.node_count(), 3u);
+  Rng rng(6);
+  for (int i = 0; i < 200; ++i) {
+    Ray r;
+    Real b1 = rng.uniform() * 0.5f, b2 = rng.uniform() * 0.5f;
+    Vec3 target(b1, b2, 0);
+    r.o = target + uniform_on_sphere(rng) * 3;
+    r.d = normalize(target - r.o);
+    Hit a, b;
+    ASSERT_TRUE(bvh.intersect(r, &a));
+    ASSERT_TRUE(intersect_brute_force(s, r, &b));
+    EXPECT_EQ(a.triangle, 1);
+    EXPECT_EQ(b.triangle, 1);
+  }
+}
+
+TEST(Bvh, TreeIsWellFormed) {
+  Scene s = test::make_triangle_soup(2000, Real(0.05), 2);
+  std::vector<uint32_t> numbers;
+  for (uint32_t i = 0; i < s.triangles.size(); ++i) numbers.push_back(i);
+  BvhTree tree = build_bvh(s, numbers);
+  std::vector<int> seen(s.triangles.size(), 0);
+  for (size_t i = 0; i < tree.nodes.size(); ++i) {
+    const BvhNode& n = tree.nodes[i];
+    auto contains = [&](const Aabb& box) {
+      return n.bounds.lo.x <= box.lo.x && n.bounds.lo.y <= box.lo.y && n.bounds.lo.z <= box.lo.z &&
+             n.bounds.hi.x >= box.hi.x && n.bounds.hi.y >= box.hi.y && n.bounds.hi.z >= box.hi.z;
+    };
+    if (n.count > 0) {
+      EXPECT_LE(n.count, kBvhMaxLeafTriangles);
+      for (uint32_t k = n.offset; k < n.offset + n.count; ++k) {
+        uint32_t t = tree.triangles[k];
+        ++seen[t];
+        Aabb box;
+        for (const Vec3& p : s.triangles[t].p) box.grow(p);
+        EXPECT_TRUE(contains(box));
+      }
+    } else {
+      ASSERT_LT(n.offset, tree.nodes.size());
+      EXPECT_GT(n.offset, i + 1);
+      EXPECT_TRUE(contains(tree.nodes[i + 1].bounds));
+      EXPECT_TRUE(contains(tree.nodes[n.offset].bounds));
+    }
+  }
+  for (int count : seen) EXPECT_EQ(count, 1);
+  EXPECT_LE(bvh_depth(tree.nodes), 30);
+}
+
+TEST(Bvh, DepthStaysWithinTheStackOnPathologicalInput) {
+  // Triangles at x = 2^i: every SAH split cuts off only the farthest one,
+  // which alone would give a tree 120 levels deep.
+  Scene s;
+  for (int i = 0; i < 120; ++i) {
+    Real x = std::ldexp(Real(1), i);
+    add_triangle(&s, {x, 0, 0}, {x, 1, 0}, {x, 0, 1});
+  }
+  std::vector<uint32_t> numbers;
+  for (uint32_t i = 0; i < s.triangles.size(); ++i) numbers.push_back(i);
+  int depth = bvh_depth(build_bvh(s, numbers).nodes);
+  EXPECT_LE(depth, kBvhStackSize);
+  EXPECT_GT(depth, 20);  // the input is pathological indeed
+  // Rays along +x through every triangle, and back.
+  Bvh bvh(s);
+  for (Real y : {0.1f, 0.3f}) {
+    Ray r;
+    r.o = Vec3(0.5f, y, 0.2f);
+    r.d = Vec3(1, 0, 0);
+    Hit h;
+    ASSERT_TRUE(bvh.intersect(r, &h));
+    EXPECT_EQ(h.triangle, 0);
+    r.o.x = 3;
+    ASSERT_TRUE(bvh.intersect(r, &h));
+    EXPECT_EQ(h.triangle, 2);
+    r.d = Vec3(-1, 0, 0);
+    ASSERT_TRUE(bvh.intersect(r, &h));
+    EXPECT_EQ(h.triangle, 1);
+  }
+}
+
+TEST(Bvh, MovedBvhStillAnswers) {
+  Scene s = test::scene_of(test::make_box_mesh({0, 0, 0}, {1, 1, 1}));
+  Bvh a(s);
+  Bvh b(std::move(a));
+  Ray r;
+  r.o = Vec3(0.5f, 0.5f, 0.5f);
+  r.d = Vec3(0, 0, 1);
+  Hit h;
+  EXPECT_TRUE(b.intersect(r, &h));
+  EXPECT_EQ(h.t, 0.5f);
+  Bvh c(Scene{});
+  c = std::move(b);
+  EXPECT_TRUE(c.occluded(r));
+}
+
+// Rays aimed exactly at vertices and at points on edges (lerps of two
+// vertices of one face) of a closed convex mesh: from a point inside, and
+// from outside along the line through such a point (so that the ray truly
+// enters the mesh there and does not just graze its silhouette). Either
+// way the only possible first hit is the target itself.
+int slipped_rays(const Mesh& m, const Vec3& inside_lo, const Vec3& inside_hi, Real outside_distance, int rays,
+                 uint64_t seed) {
+  Scene s = test::scene_of(m);
+  Bvh bvh(s);
+  Rng rng(seed);
+  int slipped = 0;
+  for (int i = 0; i < rays; ++i) {
+    const auto& f = m.faces[rng.next_u32() % m.faces.size()];
+    int k = int(rng.next_u32() % 3);
+    Vec3 a = m.vertices[f[size_t(k)]], b = m.vertices[f[size_t((k + 1) % 3)]];
+    Vec3 target = (i % 4 == 0) ? a : a + (b - a) * rng.uniform();
+    Vec3 inside = uniform_in_box(rng, inside_lo, inside_hi);
+    Ray r;
+    r.o = (i % 2 == 0) ? inside : target + normalize(target - inside) * outside_distance;
+    Real distance = length(target - r.o);
+    r.d = (target - r.o) / distance;
+    Hit h, brute;
+    bool bvh_ok = bvh.intersect(r, &h) && std::abs(h.t - distance) <= 1e-4f * distance;
+    bool brute_ok = intersect_brute_force(s, r, &brute) && std::abs(brute.t - distance) <= 1e-4f * distance;
+    if (!bvh_ok || !brute_ok) ++slipped;
+  }
+  return slipped;
+}
+
+TEST(Bvh, WatertightAtEdgesAndVerticesOfIcosphere) {
+  EXPECT_EQ(slipped_rays(test::make_icosphere(3), {-0.5f, -0.5f, -0.5f}, {0.5f, 0.5f, 0.5f}, 3, 10000, 7), 0);
+}
+
+TEST(Bvh, WatertightAtEdgesAndVerticesOfBox) {
+  Mesh box = test::make_box_mesh({-1.3f, -0.7f, -2.1f}, {0.9f, 1.1f, 0.3f});
+  EXPECT_EQ(slipped_rays(box, {-1.2f, -0.6f, -2}, {0.8f, 1, 0.2f}, 5, 10000, 8), 0);
+  // Far from the origin, where the floats are coarse.
+  Mesh far = test::transformed(box, 1, {1000, -2000, 3000});
+  EXPECT_EQ(slipped_rays(far, Vec3(-1.2f, -0.6f, -2) + Vec3(1000, -2000, 3000),
+                         Vec3(0.8f, 1, 0.2f) + Vec3(1000, -2000, 3000), 5, 10000, 9),
+            0);
+}
+
+}  // namespace
+}  // namespace ps
