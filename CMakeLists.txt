@@ -48,8 +48,9 @@ foreach(test_source ${PHOTONSHOOT_TESTS})
   target_compile_definitions(${test_name} PRIVATE
     PHOTONSHOOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     PHOTONSHOOT_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
-    PHOTONSHOOT_BINARY="$<TARGET_FILE:photonshoot>")
-  add_dependencies(${test_name} photonshoot)
+    PHOTONSHOOT_BINARY="$<TARGET_FILE:photonshoot>"
+    GENERATE_SCENES_BINARY="$<TARGET_FILE:generate_scenes>")
+  add_dependencies(${test_name} photonshoot generate_scenes)
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endforeach()
 

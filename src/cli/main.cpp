@@ -1,2 +1,65 @@
-// photonshoot command line (filled in by the foundation issue).
-int main() { return 0; }
+// photonshoot: the command line. Dispatches to a command; turns errors into
+// one line on stderr and the exit status (0 ok, 1 failed run, 2 bad input).
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "cli/commands.h"
+#include "util/error.h"
+
+namespace {
+
+struct Command {
+  const char* name;
+  size_t positional;
+  int (*run)(const ps::Args&);
+};
+
+const Command kCommands[] = {
+    {"render", 1, ps::run_render},
+    {"trace-rays", 3, ps::run_trace_rays},
+    {"compare", 2, ps::run_compare},
+    {"info", 1, ps::run_info},
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> words(argv + 1, argv + argc);
+  if (words.empty() || words[0] == "--help" || words[0] == "-h" || words[0] == "help") {
+    std::fputs(ps::help_text("").c_str(), words.empty() ? stderr : stdout);
+    return words.empty() ? 2 : 0;
+  }
+  if (words[0] == "--version") {
+    std::printf("photonshoot %s\n", PHOTONSHOOT_VERSION);
+    return 0;
+  }
+  for (const Command& c : kCommands) {
+    if (words[0] != c.name) continue;
+    std::vector<std::string> rest(words.begin() + 1, words.end());
+    for (const std::string& w : rest) {
+      if (w == "--help" || w == "-h") {
+        std::fputs(ps::help_text(c.name).c_str(), stdout);
+        return 0;
+      }
+    }
+    try {
+      return c.run(ps::parse_args(c.name, rest, c.positional));
+    } catch (const ps::InputError& e) {
+      std::fprintf(stderr, "photonshoot %s: %s\n", c.name, e.what());
+      return 2;
+    } catch (const ps::RunError& e) {
+      std::fprintf(stderr, "photonshoot %s: %s\n", c.name, e.what());
+      return 1;
+    } catch (const std::bad_alloc&) {
+      std::fprintf(stderr, "photonshoot %s: out of memory\n", c.name);
+      return 1;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "photonshoot %s: internal error: %s\n", c.name, e.what());
+      return 1;
+    }
+  }
+  std::fprintf(stderr, "photonshoot: unknown command '%s' (see photonshoot --help)\n", words[0].c_str());
+  return 2;
+}

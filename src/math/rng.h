@@ -9,6 +9,15 @@
 
 namespace ps {
 
+// SplitMix64 finalizer: decorrelates seeds built from small integers
+// (run seed, iteration, pass kind) before they reach PCG32.
+inline uint64_t mix_seed(uint64_t a, uint64_t b) {
+  uint64_t z = a * 0x9E3779B97F4A7C15ULL + b + 0x632BE59BD9B4E019ULL;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
 class Rng {
  public:
   explicit Rng(uint64_t seed = 0, uint64_t stream = 0) { reseed(seed, stream); }

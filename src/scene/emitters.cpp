@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "math/sampling.h"
+
 namespace ps {
 
 size_t EmitterTable::pick(double u) const {
@@ -35,6 +37,36 @@ EmitterTable build_emitter_table(const Scene& scene) {
   }
   if (!table.cdf.empty()) table.cdf.back() = 1.0;
   return table;
+}
+
+}  // namespace ps
+
+namespace ps {
+
+EmitterPoint sample_emitter_point(const Scene& scene, const EmitterTable& table, double u_pick, Real u1, Real u2) {
+  EmitterPoint e;
+  e.entry = table.pick(u_pick);
+  int32_t t = table.triangle[e.entry];
+  const Triangle& tri = scene.triangles[size_t(t)];
+  Real b0, b1;
+  sample_uniform_triangle(u1, u2, &b0, &b1);
+  Real b2 = 1 - b0 - b1;
+  e.hit.triangle = t;
+  e.hit.t = 0;
+  e.hit.b0 = b0;
+  e.hit.b1 = b1;
+  e.hit.b2 = b2;
+  e.hit.p = tri.p[0] * b0 + tri.p[1] * b1 + tri.p[2] * b2;
+  // Error bound of the barycentric interpolation (pbrt 3.9.4), as for ray hits.
+  e.hit.p_error = (abs(tri.p[0] * b0) + abs(tri.p[1] * b1) + abs(tri.p[2] * b2)) * gamma(7);
+  e.hit.ng = normalize(triangle_normal(tri));
+  e.pdf_area = table.pdf[e.entry] / table.area[e.entry];
+  return e;
+}
+
+double emitter_pdf_area(const EmitterTable& table, int32_t triangle) {
+  int32_t entry = table.entry_of[size_t(triangle)];
+  return entry < 0 ? 0.0 : table.pdf[size_t(entry)] / table.area[size_t(entry)];
 }
 
 }  // namespace ps

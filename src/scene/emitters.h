@@ -34,3 +34,30 @@ EmitterTable build_emitter_table(const Scene& scene);
 inline int emitting_sides(const Material& m) { return m.double_sided ? 2 : 1; }
 
 }  // namespace ps
+
+#include "geometry/hit.h"
+
+namespace ps {
+
+// Radiance leaving an emitter towards unit direction w (front side only,
+// both sides when double-sided); black for non-emitters.
+inline Rgb emitted_radiance(const Material& m, const Vec3& ng, const Vec3& w) {
+  if (!m.is_emitter()) return Rgb();
+  return (dot(ng, w) > 0 || m.double_sided) ? m.emission : Rgb();
+}
+
+// A point chosen on the emitters: entry by power with u_pick, position
+// uniform on the triangle by area with u1 u2. Filled as a Hit (position,
+// error bound, front normal) so rays can be spawned from it.
+struct EmitterPoint {
+  Hit hit;
+  size_t entry = 0;
+  double pdf_area = 0;  // p_l / A: density per unit area over all emitters
+};
+EmitterPoint sample_emitter_point(const Scene& scene, const EmitterTable& table, double u_pick, Real u1, Real u2);
+
+// Density per unit area of choosing the point on emitter triangle t by
+// sample_emitter_point; 0 when t does not emit.
+double emitter_pdf_area(const EmitterTable& table, int32_t triangle);
+
+}  // namespace ps

@@ -1,0 +1,25 @@
+// photonshoot compare A.exr B.exr: B's error against A as the reference,
+// one "name: value" line per metric.
+#include <cstdio>
+
+#include "cli/commands.h"
+#include "image/exr_io.h"
+#include "image/metrics.h"
+#include "image/png_preview.h"
+
+namespace ps {
+
+int run_compare(const Args& args) {
+  Image reference = read_exr(args.positional[0]);
+  Image test = read_exr(args.positional[1]);
+  ImageMetrics m = compare_images(reference, test);
+  std::fputs(format_metrics(m).c_str(), stdout);
+  if (args.has("--diff")) {
+    Image diff = difference_image(reference, test);
+    write_exr(args.text("--diff"), diff);
+    write_png_preview(preview_path_for(args.text("--diff")), diff, 0.0);
+  }
+  return 0;
+}
+
+}  // namespace ps

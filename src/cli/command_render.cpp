@@ -1,0 +1,193 @@
+// photonshoot render SCENE.gltf: read, check, build the BVH, render with
+// the chosen method, write the EXR (with the run's metadata), its PNG
+// preview and, if asked, the statistics and dumps.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "cli/commands.h"
+#include "geometry/bvh.h"
+#include "image/exr_io.h"
+#include "image/png_preview.h"
+#include "render/eyelight.h"
+#include "render/pt/path_tracer.h"
+#include "scene/emitters.h"
+#include "scene/gltf_reader.h"
+#include "sppm/progressive_run.h"
+#include "sppm/sppm_dump.h"
+#include "sppm/sppm_renderer.h"
+#include "util/error.h"
+#include "util/json_writer.h"
+#include "util/memory.h"
+#include "util/timer.h"
+
+namespace ps {
+
+namespace {
+
+void write_text_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text << "\n";
+  if (!out) throw RunError(path + ": cannot write file");
+}
+
+void make_parent_directory(const std::string& path) {
+  std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  std::error_code ec;
+  if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+  if (ec) throw RunError(parent.string() + ": cannot create directory: " + ec.message());
+}
+
+// "out/cornell.exr" -> "out/cornell": where the run's side files go.
+std::string output_stem(const std::string& out_path) {
+  std::filesystem::path p(out_path);
+  return (p.parent_path() / p.stem()).string();
+}
+
+struct MethodResult {
+  Image image;
+  JsonObject counters;
+  JsonObject timings;
+};
+
+MethodResult render_pt(const RenderContext& ctx, const Args& args) {
+  PathTracerSettings pt;
+  pt.spp = int(args.integer("--spp", 1, 1 << 24));
+  pt.max_depth = int(args.integer("--max-depth", 0, 1024));
+  pt.seed = uint64_t(args.integer("--seed", 0, (1LL << 62)));
+  pt.quiet = args.flag("--quiet");
+  PathTracerStats s;
+  MethodResult r;
+  r.image = render_path_traced(ctx, pt, &s);
+  r.counters.add("camera_rays", s.camera_rays).add("extension_rays", s.extension_rays).add("shadow_rays", s.shadow_rays);
+  return r;
+}
+
+MethodResult render_sppm(const RenderContext& ctx, const Args& args, const std::string& scene_path) {
+  SppmSettings sppm;
+  sppm.photons_per_pass = args.integer("--photons", 1, 1LL << 32);
+  sppm.alpha = args.real("--alpha", 1e-6, 1.0);
+  sppm.max_depth = int(args.integer("--max-depth", 1, 1024));
+  sppm.seed = uint64_t(args.integer("--seed", 0, (1LL << 62)));
+  sppm.initial_radius = args.real("--radius", 0, 1e30);
+  std::string rule = args.text("--radius-rule");
+  if (rule != "kz" && rule != "ppm") throw InputError("--radius-rule: unknown rule '" + rule + "' (kz, ppm)");
+  sppm.radius_rule = rule == "kz" ? RadiusRule::kz : RadiusRule::ppm;
+
+  ProgressiveRunSettings run;
+  run.iterations = args.integer("--iterations", 0, 1LL << 40);
+  run.seconds = args.real("--seconds", 0, 1e9);
+  if (run.iterations == 0 && run.seconds == 0)
+    throw InputError("--iterations 0 needs a time limit (--seconds T > 0), or the render never ends");
+  run.quiet = args.flag("--quiet");
+  run.checkpoint_prefix = output_stem(args.text("--out"));
+  Image reference;
+  if (args.has("--reference")) {
+    reference = read_exr(args.text("--reference"));
+    if (reference.width != ctx.width || reference.height != ctx.height)
+      throw InputError(args.text("--reference") + ": reference is " + std::to_string(reference.width) + "x" +
+                       std::to_string(reference.height) + ", the render " + std::to_string(ctx.width) + "x" +
+                       std::to_string(ctx.height));
+    run.reference = &reference;
+  }
+
+  SppmRenderer renderer(ctx, sppm);
+  try {
+    renderer.run_iteration();  // the first iteration fixes R_0 from the hit points
+  } catch (const InputError& e) {
+    throw InputError(scene_path + ": " + e.what());
+  }
+  if (!run.quiet) std::fprintf(stderr, "sppm: initial radius R_0 = %.6g m\n", renderer.initial_radius());
+  double seconds = 0;
+  {
+    Timer t;
+    ProgressiveRunSettings rest = run;
+    // The first iteration ran above; run_progressive continues from it.
+    seconds = t.seconds();
+    seconds += run_progressive(renderer, rest);
+  }
+  if (args.has("--dump")) dump_sppm_state(renderer, ctx.width, ctx.height, args.text("--dump"));
+
+  const SppmStats& s = renderer.stats();
+  MethodResult r;
+  r.image = renderer.image();
+  r.counters.add("iterations", s.iterations)
+      .add("initial_radius", renderer.initial_radius())
+      .add("photon_paths", s.photon_paths)
+      .add("visible_paths", s.visible_paths)
+      .add("visible_share", s.visible_share())
+      .add("photons_deposited", s.photons_deposited)
+      .add("photons_counted", s.photons_counted)
+      .add("hit_points", s.hit_points)
+      .add("eye_rays", s.eye_rays)
+      .add("photon_rays", s.photon_rays);
+  r.timings.add("eye_pass_seconds", s.eye_seconds)
+      .add("kdtree_seconds", s.tree_seconds)
+      .add("photon_pass_seconds", s.photon_seconds)
+      .add("statistics_seconds", s.update_seconds);
+  r.image.metadata = {{"iterations", std::to_string(s.iterations)}, {"photon_paths", std::to_string(s.photon_paths)},
+                      {"initial_radius", std::to_string(renderer.initial_radius())}};
+  return r;
+}
+
+}  // namespace
+
+int run_render(const Args& args) {
+  const std::string& scene_path = args.positional[0];
+  const std::string method = args.text("--method");
+  if (method != "pt" && method != "ups" && method != "eyelight")
+    throw InputError("--method: unknown method '" + method + "' (pt, ups, eyelight)");
+  const int width = int(args.integer("--width", 1, 16384));
+  const int height = int(args.integer("--height", 1, 16384));
+  const int camera_index = int(args.integer("--camera", 0, 1 << 20));
+  const double exposure = args.real("--exposure", -64, 64);
+  const std::string out_path = args.text("--out");
+  if (out_path.empty()) throw InputError("--out: needs a file name");
+
+  Timer total;
+  Scene scene = read_gltf(scene_path);
+  for (const std::string& w : scene.warnings) std::fprintf(stderr, "%s: warning: %s\n", scene_path.c_str(), w.c_str());
+  check_renderable(scene, camera_index);
+
+  Timer build_timer;
+  Bvh bvh(scene);
+  double build_seconds = build_timer.seconds();
+  EmitterTable emitters = build_emitter_table(scene);
+  RenderContext ctx{scene, bvh, emitters, scene.cameras[size_t(camera_index)], width, height};
+
+  make_parent_directory(out_path);
+  Timer render_timer;
+  MethodResult result;
+  if (method == "pt") result = render_pt(ctx, args);
+  else if (method == "ups") result = render_sppm(ctx, args, scene_path);
+  else result.image = render_eye_light(ctx);
+  double render_seconds = render_timer.seconds();
+
+  Image& image = result.image;
+  image.metadata.insert(image.metadata.end(), {{"version", PHOTONSHOOT_VERSION}, {"scene", scene_path},
+                                               {"render_seconds", std::to_string(render_seconds)}});
+  for (const auto& [name, value] : args.values) image.metadata.emplace_back(name.substr(2), value);
+  write_exr(out_path, image);
+  std::string png_path = preview_path_for(out_path);
+  write_png_preview(png_path, image, exposure);
+
+  if (args.has("--stats")) {
+    JsonObject params;
+    for (const auto& [name, value] : args.values) params.add(name.substr(2), value);
+    result.counters.add("triangles", uint64_t(scene.triangles.size()))
+        .add("bvh_nodes", uint64_t(bvh.node_count()))
+        .add("emitting_triangles", uint64_t(emitters.triangle.size()));
+    result.timings.add("bvh_build_seconds", build_seconds).add("render_seconds", render_seconds)
+        .add("total_seconds", total.seconds()).add("peak_memory_mib", peak_memory_mib());
+    JsonObject stats;
+    stats.add("version", PHOTONSHOOT_VERSION).add("scene", scene_path).add("method", method)
+        .add("parameters", params).add("counters", result.counters).add("timings", result.timings);
+    make_parent_directory(args.text("--stats"));
+    write_text_file(args.text("--stats"), stats.str());
+  }
+  std::printf("wrote %s and %s (%dx%d, %s, %.2f s)\n", out_path.c_str(), png_path.c_str(), width, height, method.c_str(),
+              render_seconds);
+  return 0;
+}
+
+}  // namespace ps

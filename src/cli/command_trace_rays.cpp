@@ -1,0 +1,42 @@
+// photonshoot trace-rays SCENE.gltf IN.rays OUT.hits: the closest hit of
+// every ray, in the formats of conventions/rays-hits.md, so faster
+// implementations can check their tracing against this one.
+#include <cstdio>
+#include <fstream>
+
+#include "cli/commands.h"
+#include "geometry/bvh.h"
+#include "geometry/trace_batch.h"
+#include "io/rays_hits.h"
+#include "scene/gltf_reader.h"
+#include "util/error.h"
+#include "util/json_writer.h"
+#include "util/timer.h"
+
+namespace ps {
+
+int run_trace_rays(const Args& args) {
+  Scene scene = read_gltf(args.positional[0]);
+  for (const std::string& w : scene.warnings) std::fprintf(stderr, "%s: warning: %s\n", args.positional[0].c_str(), w.c_str());
+  std::vector<Ray> rays = read_rays(args.positional[1]);
+  Timer build_timer;
+  Bvh bvh(scene);
+  double build_seconds = build_timer.seconds();
+  std::vector<HitRecord> hits;
+  TraceStats stats = trace_batch(bvh, rays, &hits);
+  write_hits(args.positional[2], hits);
+  double mrays = stats.trace_seconds > 0 ? double(stats.rays) / stats.trace_seconds * 1e-6 : 0.0;
+  std::printf("rays: %zu\nhits: %zu\nbuild_seconds: %.6f\ntrace_seconds: %.6f\nmrays_per_second: %.3f\n", stats.rays,
+              stats.hits, build_seconds, stats.trace_seconds, mrays);
+  if (args.has("--stats")) {
+    JsonObject o;
+    o.add("rays", uint64_t(stats.rays)).add("hits", uint64_t(stats.hits)).add("triangles", uint64_t(scene.triangles.size()))
+        .add("build_seconds", build_seconds).add("trace_seconds", stats.trace_seconds).add("mrays_per_second", mrays);
+    std::ofstream out(args.text("--stats"));
+    out << o.str() << "\n";
+    if (!out) throw RunError(args.text("--stats") + ": cannot write file");
+  }
+  return 0;
+}
+
+}  // namespace ps

@@ -1,0 +1,38 @@
+// Unidirectional path tracing with next-event estimation on the emitters
+// and multiple importance sampling (power heuristic) between light and BSDF
+// sampling; Russian roulette; perfect mirror and smooth dielectric handled
+// by sampling. It is the independent reference for every photon-mapping
+// check (`--method pt`).
+#pragma once
+
+#include <cstdint>
+
+#include "image/image.h"
+#include "math/rng.h"
+#include "render/render_context.h"
+
+namespace ps {
+
+struct PathTracerSettings {
+  int spp = 16;
+  int max_depth = 32;          // scattering events per path at most
+  int roulette_start = 3;      // bounces before Russian roulette starts
+  uint64_t seed = 1;
+  bool quiet = false;
+};
+
+struct PathTracerStats {
+  uint64_t camera_rays = 0;
+  uint64_t extension_rays = 0;
+  uint64_t shadow_rays = 0;
+  double seconds = 0;
+};
+
+// Radiance per pixel, the average of spp jittered paths (box filter).
+Image render_path_traced(const RenderContext& ctx, const PathTracerSettings& settings, PathTracerStats* stats);
+
+// One path's radiance estimate for the camera ray `ray`: exposed for tests.
+Rgb path_radiance(const RenderContext& ctx, Ray ray, const PathTracerSettings& settings, Rng& rng,
+                  PathTracerStats* stats);
+
+}  // namespace ps

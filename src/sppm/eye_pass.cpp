@@ -1,0 +1,63 @@
+#include "sppm/eye_pass.h"
+
+#include <algorithm>
+
+#include "geometry/spawn.h"
+#include "math/rng.h"
+#include "render/bsdf.h"
+
+namespace ps {
+
+namespace {
+
+// Russian roulette on the eye path starts after this many specular bounces
+// (a ray trapped inside glass would otherwise bounce to max_depth).
+constexpr int kEyeRouletteStart = 3;
+
+}  // namespace
+
+EyePass trace_eye_pass(const RenderContext& ctx, uint64_t seed, int64_t iteration, int max_depth) {
+  const size_t pixels = size_t(ctx.width) * size_t(ctx.height);
+  EyePass pass;
+  pass.hit_point_of_pixel.assign(pixels, -1);
+  pass.emission.assign(pixels, Rgb());
+  pass.hit_points.reserve(pixels);
+  const uint64_t iteration_seed = mix_seed(seed, uint64_t(iteration));
+  for (int y = 0; y < ctx.height; ++y) {
+    for (int x = 0; x < ctx.width; ++x) {
+      const uint64_t pixel = pixel_stream(x, y, ctx.width);
+      Rng rng(iteration_seed, pixel);
+      Real jx = rng.uniform(), jy = rng.uniform();
+      Ray ray = camera_ray(ctx.camera, ctx.width, ctx.height, Real(x) + jx, Real(y) + jy);
+      Rgb beta(1.0);  // W_e = 1 per eye ray (Section 3.1)
+      for (int bounce = 0; bounce <= max_depth; ++bounce) {
+        Hit hit;
+        ++pass.rays;
+        if (!ctx.bvh.intersect(ray, &hit)) break;
+        const Material& m = ctx.scene.material(hit.triangle);
+        Vec3 wo = -ray.d;
+        pass.emission[pixel] += beta * emitted_radiance(m, hit.ng, wo);
+        if (!m.is_specular()) {
+          pass.hit_point_of_pixel[pixel] = int32_t(pass.hit_points.size());
+          pass.hit_points.push_back(HitPoint{hit.p, face_forward(hit.ng, wo), beta, ctx.scene.material_of[size_t(hit.triangle)],
+                                             int32_t(pixel)});
+          break;
+        }
+        if (bounce == max_depth) break;
+        Real u_lobe = rng.uniform(), u1 = rng.uniform(), u2 = rng.uniform();
+        BsdfSample bs;
+        if (!sample_bsdf(m, hit.ng, wo, u_lobe, u1, u2, TransportMode::Radiance, &bs)) break;
+        beta *= bs.weight;
+        if (bounce + 1 >= kEyeRouletteStart) {
+          double q = std::min(0.95, beta.max());
+          if (!(rng.uniform_double() < q)) break;
+          beta *= 1.0 / q;
+        }
+        ray = spawn_ray(hit, bs.wi);
+      }
+    }
+  }
+  return pass;
+}
+
+}  // namespace ps

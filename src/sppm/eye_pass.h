@@ -1,0 +1,26 @@
+// SPPM phase 1, the eye pass ("distributed ray tracing", Section 3): one
+// jittered camera ray per pixel, followed through mirror and glass by
+// sampling, ending in a hit point at the first diffuse surface. Emission
+// met on the way (seen directly or through specular bounces) is kept per
+// pixel: photons never carry it to the eye.
+#pragma once
+
+#include <vector>
+
+#include "render/render_context.h"
+#include "sppm/hit_point.h"
+
+namespace ps {
+
+struct EyePass {
+  std::vector<HitPoint> hit_points;      // at most one per pixel, in pixel order
+  std::vector<int32_t> hit_point_of_pixel;  // index into hit_points, or -1
+  std::vector<Rgb> emission;             // per pixel: emission seen this iteration
+  uint64_t rays = 0;
+};
+
+// Deterministic in (seed, iteration): pixel (x, y) draws from its own stream.
+// max_depth bounds the specular bounces before the ray is given up.
+EyePass trace_eye_pass(const RenderContext& ctx, uint64_t seed, int64_t iteration, int max_depth);
+
+}  // namespace ps

@@ -1,0 +1,33 @@
+// Recording a photon path's contribution (Eq. (3)/(5)): every deposit adds
+// to each hit point whose shared disc holds it, M_i by one and phi_i by
+// beta * f_r * phi_p / F(P). A photon arriving from behind a hit point's
+// surface (w_p on the other side of its normal) is neither counted nor
+// weighed there: it would shrink the radius while adding no light.
+#pragma once
+
+#include <vector>
+
+#include "scene/scene.h"
+#include "sppm/hit_point.h"
+#include "sppm/hit_point_kdtree.h"
+#include "sppm/photon_path.h"
+
+namespace ps {
+
+// This iteration's per-hit-point sums, indexed like EyePass::hit_points.
+struct PhotonSums {
+  std::vector<double> M;   // M_i(x_i): photons counted within R_i
+  std::vector<Rgb> phi;    // phi_i(x_i, w_i) of Eq. (5), eye throughput included
+  void reset(size_t hit_points) {
+    M.assign(hit_points, 0.0);
+    phi.assign(hit_points, Rgb());
+  }
+};
+
+// Adds path's deposits with weight inv_F = 1/F(P). Returns how many
+// (deposit, hit point) pairs were counted: > 0 means the path reached a
+// hit point within its current radius ("visible", Table 1's UPS column).
+size_t record_photon_path(const PhotonPath& path, double inv_F, const std::vector<HitPoint>& hit_points,
+                          const HitPointKdTree& tree, const Scene& scene, PhotonSums* sums);
+
+}  // namespace ps

@@ -1,0 +1,54 @@
+#include "sppm/photon_path.h"
+
+#include <algorithm>
+
+#include "geometry/spawn.h"
+#include "math/sampling.h"
+#include "render/bsdf.h"
+
+namespace ps {
+
+void trace_photon_path(const RenderContext& ctx, const Real* u, int max_depth, PhotonPath* path) {
+  path->deposits.clear();
+  path->segments = 0;
+  if (ctx.emitters.empty() || max_depth < 1) return;
+
+  // Emission: a diffuse emitter of radiance L_e and area A, chosen with
+  // probability p_l, starts the photon with flux L_e * pi * A * sides / p_l
+  // (cosine / (pdf_area * pdf_direction), equations.md).
+  EmitterPoint e = sample_emitter_point(ctx.scene, ctx.emitters, double(u[0]), u[1], u[2]);
+  const Material& light = ctx.scene.material(e.hit.triangle);
+  Real u_dir = u[3];
+  Vec3 n = e.hit.ng;
+  if (emitting_sides(light) == 2) {  // the side by u[3]'s half, rescaled to [0,1)
+    n = u_dir < Real(0.5) ? n : -n;
+    u_dir = u_dir < Real(0.5) ? 2 * u_dir : 2 * u_dir - 1;
+  }
+  Vec3 d = Frame(n).to_world(sample_cosine_hemisphere(u_dir, u[4]));
+  Rgb flux = light.emission * (kPiD * ctx.emitters.area[e.entry] * emitting_sides(light) / ctx.emitters.pdf[e.entry]);
+  Ray ray = spawn_ray(e.hit, d);
+
+  for (int k = 0; k < max_depth; ++k) {
+    Hit hit;
+    ++path->segments;
+    if (!ctx.bvh.intersect(ray, &hit)) return;
+    const Material& m = ctx.scene.material(hit.triangle);
+    Vec3 wo = -ray.d;
+    if (!m.is_specular()) path->deposits.push_back(PhotonDeposit{hit.p, wo, flux});
+    if (k + 1 == max_depth) return;
+
+    const Real* v = u + 5 + 4 * k;
+    BsdfSample bs;
+    if (!sample_bsdf(m, hit.ng, wo, v[0], v[1], v[2], TransportMode::Importance, &bs)) return;
+    // Russian roulette with its own number: survive with the ratio of the
+    // new flux to the old (the albedo for a grey surface), so surviving
+    // photons keep their flux and the estimate stays unbiased.
+    Rgb next = flux * bs.weight;
+    double q = flux.max() > 0 ? std::min(1.0, next.max() / flux.max()) : 0.0;
+    if (!(double(v[3]) < q)) return;
+    flux = next / q;
+    ray = spawn_ray(hit, bs.wi);
+  }
+}
+
+}  // namespace ps

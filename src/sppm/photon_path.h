@@ -1,0 +1,44 @@
+// A photon path as a deterministic function of a fixed-length vector of
+// uniform numbers u in [0,1)^D (the primary sample space of Section 4.1,
+// laid out as in equations.md):
+//   u[0]        the emitter, chosen by power
+//   u[1] u[2]   the point on it, uniform by area
+//   u[3] u[4]   the cosine-weighted direction (u[3] also picks the side of
+//               a double-sided emitter)
+//   then 4 per bounce k: u[5+4k] lobe choice, u[6+4k] u[7+4k] direction,
+//               u[8+4k] Russian roulette
+// D = 5 + 4 * max_depth. Every slot keeps its meaning whether or not it is
+// used, so a mutation of u (Section 4) changes the path smoothly.
+//
+// Deposit rule: a photon is stored at EVERY diffuse surface it reaches, the
+// first hit included (direct light is carried by photons, so the eye pass
+// adds only emission). The visibility U(p) of the next issue uses the same
+// deposits.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "math/rgb.h"
+#include "render/render_context.h"
+
+namespace ps {
+
+struct PhotonDeposit {
+  Vec3 p;        // x_p, where the photon landed
+  Vec3 wi;       // w_p, unit direction back towards where it came from
+  Rgb flux;      // phi_p(x_p, w_p), before the path weight 1/F(P)
+};
+
+struct PhotonPath {
+  std::vector<PhotonDeposit> deposits;
+  int segments = 0;  // rays traced for this path
+};
+
+inline int photon_path_dimension(int max_depth) { return 5 + 4 * max_depth; }
+
+// Traces the path of u (photon_path_dimension(max_depth) numbers) into
+// *path (cleared first). max_depth bounds the surface hits.
+void trace_photon_path(const RenderContext& ctx, const Real* u, int max_depth, PhotonPath* path);
+
+}  // namespace ps

@@ -1,0 +1,55 @@
+#include "sppm/progressive_run.h"
+
+#include <cstdio>
+#include <fstream>
+
+#include "image/exr_io.h"
+#include "image/metrics.h"
+#include "util/error.h"
+#include "util/timer.h"
+
+namespace ps {
+
+double run_progressive(SppmRenderer& renderer, const ProgressiveRunSettings& settings) {
+  std::ofstream csv;
+  if (settings.reference) {
+    std::string path = settings.checkpoint_prefix + ".convergence.csv";
+    csv.open(path);
+    if (!csv) throw RunError(path + ": cannot write file");
+    csv << "iteration,photon_paths,render_seconds,rmse,relmse\n";
+  }
+  double render_seconds = 0;
+  double last_drawn = -1;
+  for (;;) {
+    bool iterations_done = settings.iterations > 0 && renderer.stats().iterations >= settings.iterations;
+    bool time_done = settings.seconds > 0 && render_seconds >= settings.seconds;
+    if (iterations_done || time_done) break;
+    Timer t;
+    renderer.run_iteration();
+    render_seconds += t.seconds();
+    const SppmStats& s = renderer.stats();
+    if (!settings.quiet && render_seconds - last_drawn >= 0.5) {
+      last_drawn = render_seconds;
+      std::fprintf(stderr, "\rsppm: iteration %lld, %llu photon paths, %.1f s", (long long)s.iterations,
+                   (unsigned long long)s.photon_paths, render_seconds);
+      std::fflush(stderr);
+    }
+    if (settings.reference && is_checkpoint(s.iterations)) {
+      Image image = renderer.image();
+      ImageMetrics m = compare_images(*settings.reference, image);
+      char row[256];
+      std::snprintf(row, sizeof row, "%lld,%llu,%.6f,%.9g,%.9g\n", (long long)s.iterations,
+                    (unsigned long long)s.photon_paths, render_seconds, m.rmse, m.relmse);
+      csv << row;
+      char name[32];
+      std::snprintf(name, sizeof name, ".iter%04lld.exr", (long long)s.iterations);
+      write_exr(settings.checkpoint_prefix + name, image);
+    }
+  }
+  if (!settings.quiet)
+    std::fprintf(stderr, "\rsppm: %lld iterations, %llu photon paths, %.2f s\n", (long long)renderer.stats().iterations,
+                 (unsigned long long)renderer.stats().photon_paths, render_seconds);
+  return render_seconds;
+}
+
+}  // namespace ps

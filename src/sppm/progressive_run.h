@@ -1,0 +1,28 @@
+// Driving an SPPM renderer over iterations: the stopping rule (iterations
+// and/or a time budget), the progress line, and the convergence record
+// against a reference (a CSV row and an image at iterations 1, 2, 4, 8, ...).
+#pragma once
+
+#include <string>
+
+#include "image/image.h"
+#include "sppm/sppm_renderer.h"
+
+namespace ps {
+
+struct ProgressiveRunSettings {
+  int64_t iterations = 16;  // stop after this many (0: no limit; then seconds must be > 0)
+  double seconds = 0;       // stop once this much render time has passed (0: no limit)
+  const Image* reference = nullptr;  // with it: checkpoints
+  std::string checkpoint_prefix;     // "<dir>/<stem>": writes <prefix>.convergence.csv, <prefix>.iter0004.exr
+  bool quiet = false;
+};
+
+// Runs until a limit is reached; returns the render seconds (time spent in
+// iterations, not in checkpoint evaluation).
+double run_progressive(SppmRenderer& renderer, const ProgressiveRunSettings& settings);
+
+// Checkpoint iterations: 1, 2, 4, 8, ...
+inline bool is_checkpoint(int64_t i) { return i > 0 && (i & (i - 1)) == 0; }
+
+}  // namespace ps

@@ -1,0 +1,51 @@
+#include "sppm/sppm_dump.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "image/exr_io.h"
+#include "util/error.h"
+
+namespace ps {
+
+namespace {
+
+void write_hit_points_csv(const EyePass& eye, int width, const std::string& path) {
+  FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw RunError(path + ": cannot write file");
+  std::fprintf(f, "pixel,x,y,px,py,pz,nx,ny,nz,beta_r,beta_g,beta_b,material\n");
+  for (const HitPoint& hp : eye.hit_points) {
+    // %.9g round-trips a float exactly; %.17g a double.
+    std::fprintf(f, "%d,%d,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.17g,%.17g,%.17g,%u\n", hp.pixel, hp.pixel % width,
+                 hp.pixel / width, hp.p.x, hp.p.y, hp.p.z, hp.n.x, hp.n.y, hp.n.z, hp.beta.r, hp.beta.g, hp.beta.b,
+                 hp.material);
+  }
+  if (std::fclose(f) != 0) throw RunError(path + ": cannot write file");
+}
+
+}  // namespace
+
+void dump_sppm_state(const SppmRenderer& renderer, int width, int height, const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw RunError(dir + ": cannot create directory: " + ec.message());
+  write_hit_points_csv(renderer.last_eye_pass(), width, dir + "/hit_points.csv");
+  Image radius(width, height), count(width, height), flux(width, height);
+  const std::vector<SppmPixelStats>& px = renderer.pixel_stats();
+  for (size_t p = 0; p < px.size(); ++p) {
+    for (int c = 0; c < 3; ++c) {
+      radius.rgb[3 * p + size_t(c)] = float(px[p].R);
+      count.rgb[3 * p + size_t(c)] = float(px[p].N);
+    }
+    flux.rgb[3 * p] = float(px[p].tau.r);
+    flux.rgb[3 * p + 1] = float(px[p].tau.g);
+    flux.rgb[3 * p + 2] = float(px[p].tau.b);
+  }
+  const std::string iterations = std::to_string(renderer.stats().iterations);
+  for (Image* im : {&radius, &count, &flux}) im->metadata = {{"iterations", iterations}};
+  write_exr(dir + "/radius.exr", radius);
+  write_exr(dir + "/photon_count.exr", count);
+  write_exr(dir + "/flux.exr", flux);
+}
+
+}  // namespace ps

@@ -1,0 +1,112 @@
+// The program as a user drives it: help, exit statuses, one-line errors
+// naming the file, refusals of scenes that cannot render, determinism of
+// the written EXR, and the compare command's output.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "cli_runner.h"
+#include "image/exr_io.h"
+
+namespace ps {
+namespace {
+
+using testing::CliResult;
+using testing::read_file_bytes;
+using testing::run_cli;
+using testing::scratch_dir;
+using testing::shared_path;
+using testing::source_path;
+
+int count_lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+TEST(Cli, HelpListsCommandsAndEveryDefault) {
+  CliResult top = run_cli("--help");
+  EXPECT_EQ(top.status, 0);
+  for (const char* word : {"render", "trace-rays", "compare", "info", "exit status"})
+    EXPECT_NE(top.output.find(word), std::string::npos) << word;
+  CliResult render = run_cli("render --help");
+  EXPECT_EQ(render.status, 0);
+  for (const char* word : {"--method", "--spp", "--width", "--height", "--seed", "--out", "[16]", "[pt]"})
+    EXPECT_NE(render.output.find(word), std::string::npos) << word;
+}
+
+TEST(Cli, BadArgumentsExitWithStatusTwoAndOneLine) {
+  const std::string scene = source_path("scenes/cornell.gltf");
+  const std::vector<std::string> cases = {
+       std::string("frobnicate"), "render", "render " + scene + " --spp 0", "render " + scene + " --spp many",
+        "render " + scene + " --width -3", "render " + scene + " --method nonsense", "render " + scene + " --bogus 1",
+        "render " + scene + " --seed", "compare only-one.exr", "render " + scene + " --exposure nan"};
+  for (const std::string& args : cases) {
+    CliResult r = run_cli(args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.output;
+    EXPECT_EQ(count_lines(r.output), 1) << args << "\n" << r.output;
+  }
+}
+
+TEST(Cli, MissingSceneFileIsNamed) {
+  CliResult r = run_cli("render /nonexistent/scene.gltf");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("/nonexistent/scene.gltf"), std::string::npos) << r.output;
+  EXPECT_EQ(count_lines(r.output), 1) << r.output;
+}
+
+// Every Khronos sample lacks a camera or an emitter: render refuses it with
+// that reason; the geometry-only commands accept it.
+TEST(Cli, SamplesWithoutCameraOrEmitterAreRefusedForRendering) {
+  const char* samples[] = {"Triangle/glTF-Embedded/Triangle.gltf", "Box/glTF-Embedded/Box.gltf",
+                           "Cameras/glTF-Embedded/Cameras.gltf", "SimpleSparseAccessor/glTF-Embedded/SimpleSparseAccessor.gltf"};
+  std::string dir = scratch_dir("samples");
+  for (const char* s : samples) {
+    std::string path = shared_path(std::string("gltf-samples/") + s);
+    CliResult r = run_cli("render " + path + " --quiet --out " + dir + "/x.exr");
+    EXPECT_EQ(r.status, 2) << s << "\n" << r.output;
+    bool reason = r.output.find("no camera") != std::string::npos || r.output.find("no emitter") != std::string::npos;
+    EXPECT_TRUE(reason) << s << "\n" << r.output;
+    CliResult info = run_cli("info " + path);
+    EXPECT_EQ(info.status, 0) << s << "\n" << info.output;
+  }
+}
+
+// Same seed and arguments: the same EXR bit for bit, but for the bytes of
+// the measured render time (the one header field a run cannot repeat; see
+// notes/formats.md). Another seed: other pixels.
+TEST(Cli, RenderIsBitIdenticalForTheSameSeedAndCompareReportsZero) {
+  std::string dir = scratch_dir("determinism");
+  std::string base = "render " + source_path("scenes/cornell.gltf") + " --method pt --spp 2 --width 24 --height 24 --quiet";
+  ASSERT_EQ(run_cli(base + " --seed 5 --out " + dir + "/a.exr").status, 0);
+  std::filesystem::rename(dir + "/a.exr", dir + "/b.exr");
+  ASSERT_EQ(run_cli(base + " --seed 5 --out " + dir + "/a.exr").status, 0);
+  ASSERT_EQ(run_cli(base + " --seed 6 --out " + dir + "/c.exr").status, 0);
+  std::string fa = read_file_bytes(dir + "/a.exr"), fb = read_file_bytes(dir + "/b.exr");
+  ASSERT_FALSE(fa.empty());
+  ASSERT_EQ(fa.size(), fb.size());
+  size_t timing = fa.find("render_seconds");
+  ASSERT_NE(timing, std::string::npos);
+  for (size_t k = 0; k < fa.size(); ++k) {
+    if (fa[k] != fb[k]) {
+      EXPECT_TRUE(k > timing && k < timing + 64) << "byte " << k << " differs outside render_seconds";
+    }
+  }
+  Image a = read_exr(dir + "/a.exr"), b = read_exr(dir + "/b.exr"), c = read_exr(dir + "/c.exr");
+  ASSERT_EQ(a.rgb.size(), size_t(3 * 24 * 24));
+  EXPECT_EQ(std::memcmp(a.rgb.data(), b.rgb.data(), a.rgb.size() * sizeof(float)), 0);
+  EXPECT_NE(std::memcmp(a.rgb.data(), c.rgb.data(), a.rgb.size() * sizeof(float)), 0);
+
+  CliResult same = run_cli("compare " + dir + "/a.exr " + dir + "/b.exr");
+  EXPECT_EQ(same.status, 0);
+  EXPECT_NE(same.output.find("rmse: 0\n"), std::string::npos) << same.output;
+  EXPECT_NE(same.output.find("max_abs: 0\n"), std::string::npos) << same.output;
+  CliResult other = run_cli("compare " + dir + "/a.exr " + dir + "/c.exr");
+  EXPECT_EQ(other.output.find("rmse: 0\n"), std::string::npos) << other.output;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/a.png"));
+  for (const char* metric : {"rmse: ", "relmse: ", "mae: ", "max_abs: ", "mean_r: ", "mean_g: ", "mean_b: "})
+    EXPECT_NE(other.output.find(metric), std::string::npos) << metric;
+}
+
+}  // namespace
+}  // namespace ps

@@ -1,0 +1,145 @@
+// SPPM with uniform photon shooting against closed-form answers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "scene_builders.h"
+#include "sppm/photon_gather.h"
+#include "sppm/sppm_renderer.h"
+
+namespace ps {
+namespace {
+
+using testing::add_quad;
+using testing::diffuse;
+using testing::look_at;
+
+// Photons count at a hit point only from its eye side, and then add
+// beta * (rho / pi) * phi_p * (1/F): Eq. (5) by hand.
+TEST(PhotonGather, CountsPhotonsFromTheFrontOnlyWithEq5Weight) {
+  Scene scene;
+  testing::add_material(scene, diffuse(0.5));
+  std::vector<HitPoint> hps = {HitPoint{Vec3(0, 0, 0), Vec3(0, 1, 0), Rgb(2.0, 1.0, 0.5), 0, 0}};
+  HitPointKdTree tree({hps[0].p}, {Real(0.1)});
+  PhotonSums sums;
+  sums.reset(1);
+  PhotonPath path;
+  path.deposits = {PhotonDeposit{Vec3(0.05f, 0, 0), Vec3(0, -1, 0), Rgb(10.0)},   // from behind
+                   PhotonDeposit{Vec3(0.2f, 0, 0), Vec3(0, 1, 0), Rgb(10.0)},    // outside the radius
+                   PhotonDeposit{Vec3(0, 0, 0.1f), Vec3(0.6f, 0.8f, 0), Rgb(10.0)}};  // on the radius, from the front
+  size_t counted = record_photon_path(path, 0.25, hps, tree, scene, &sums);
+  EXPECT_EQ(counted, 1u);
+  EXPECT_DOUBLE_EQ(sums.M[0], 1.0);
+  EXPECT_DOUBLE_EQ(sums.phi[0].r, 2.0 * 0.5 / kPiD * 10.0 * 0.25);
+  EXPECT_DOUBLE_EQ(sums.phi[0].b, 0.5 * 0.5 / kPiD * 10.0 * 0.25);
+}
+
+// Signed view factor from a point to a parallel rectangle with one corner
+// straight above it (Howell C-11), odd in a and b so rectangles anywhere
+// follow by inclusion-exclusion.
+double corner_view_factor(double a, double b, double h) {
+  double X = a / h, Y = b / h;
+  double sx = std::sqrt(1 + X * X), sy = std::sqrt(1 + Y * Y);
+  return (X / sx * std::atan(Y / sx) + Y / sy * std::atan(X / sy)) / (2 * kPiD);
+}
+double rectangle_view_factor(double x, double z, double x0, double x1, double z0, double z1, double h) {
+  return corner_view_factor(x1 - x, z1 - z, h) - corner_view_factor(x0 - x, z1 - z, h) -
+         corner_view_factor(x1 - x, z0 - z, h) + corner_view_factor(x0 - x, z0 - z, h);
+}
+
+struct LitPlane {
+  static constexpr double rho = 0.5, Le = 3.0, h = 1.0, half = 1.0;
+  Scene scene;
+  Camera camera;
+  LitPlane() {
+    uint32_t floor = testing::add_material(scene, diffuse(rho));
+    uint32_t lamp = testing::add_material(scene, diffuse(0.0, Rgb(Le)));
+    add_quad(scene, Vec3(-20, 0, -20), Vec3(-20, 0, 20), Vec3(20, 0, 20), Vec3(20, 0, -20), floor);
+    Real s = Real(half), y = Real(h);
+    add_quad(scene, Vec3(-s, y, -s), Vec3(s, y, -s), Vec3(s, y, s), Vec3(-s, y, s), lamp);
+    camera = look_at(Vec3(0, 0.5f, 0), Vec3(0, 0, 0), Vec3(0, 0, 1), 40);
+  }
+  // The floor's radiance seen through pixel (x, y): rho * L_e * F at the
+  // point the pixel's centre ray meets the floor.
+  double expected_mean(int size) const {
+    double sum = 0;
+    for (int y = 0; y < size; ++y)
+      for (int x = 0; x < size; ++x) {
+        Ray r = camera_ray(camera, size, size, Real(x) + Real(0.5), Real(y) + Real(0.5));
+        double t = -double(r.o.y) / r.d.y;
+        double px = r.o.x + t * r.d.x, pz = r.o.z + t * r.d.z;
+        sum += rho * Le * rectangle_view_factor(px, pz, -half, half, -half, half, h);
+      }
+    return sum / (size * size);
+  }
+};
+
+Rgb image_mean(const Image& im) {
+  Rgb m;
+  for (size_t i = 0; i < im.rgb.size(); i += 3) m += Rgb(im.rgb[i], im.rgb[i + 1], im.rgb[i + 2]);
+  return m / double(im.width * im.height);
+}
+
+// The density estimate of a diffuse plane under a known irradiance: catches
+// a double cosine, a wrong pi and a wrong emitted flux.
+TEST(Sppm, LitPlaneRadianceMatchesClosedFormUnderBothRadiusRules) {
+  LitPlane lp;
+  Bvh bvh(lp.scene);
+  EmitterTable emitters = build_emitter_table(lp.scene);
+  const int size = 32;
+  RenderContext ctx{lp.scene, bvh, emitters, lp.camera, size, size};
+  double expected = lp.expected_mean(size);
+  for (RadiusRule rule : {RadiusRule::kz, RadiusRule::ppm}) {
+    SppmSettings s;
+    s.photons_per_pass = 40000;
+    s.radius_rule = rule;
+    s.seed = 4;
+    SppmRenderer r(ctx, s);
+    for (int i = 0; i < 24; ++i) r.run_iteration();
+    Rgb mean = image_mean(r.image());
+    EXPECT_NEAR(mean.r, expected, 0.02 * expected) << (rule == RadiusRule::kz ? "kz" : "ppm");
+    EXPECT_NEAR(mean.g, expected, 0.02 * expected);
+    // Every photon lands on the floor, and the camera sees part of it.
+    EXPECT_GT(r.stats().visible_share(), 0.0);
+    EXPECT_LT(r.stats().visible_share(), 0.2);
+    EXPECT_EQ(r.stats().photon_paths, uint64_t(24 * 40000));
+  }
+}
+
+TEST(Sppm, RadiusFollowsEq13ClosedFormAndStartsAtFourPixelFootprints) {
+  LitPlane lp;
+  Bvh bvh(lp.scene);
+  EmitterTable emitters = build_emitter_table(lp.scene);
+  RenderContext ctx{lp.scene, bvh, emitters, lp.camera, 16, 16};
+  SppmSettings s;
+  s.photons_per_pass = 1000;
+  SppmRenderer r(ctx, s);
+  for (int i = 0; i < 10; ++i) r.run_iteration();
+  // The hit points cover the floor seen by a 40 degree camera from 0.5 m:
+  // a square of side 2 * 0.5 * tan(20 deg) in x and z, 0 in y.
+  double side = 2 * 0.5 * std::tan(20 * kPiD / 180);
+  double R0 = 4 * (2 * side / 3) / 16;
+  EXPECT_NEAR(r.initial_radius(), R0, 0.05 * R0);
+  for (const SppmPixelStats& p : r.pixel_stats())
+    EXPECT_NEAR(p.R, kz_radius_closed_form(r.initial_radius(), 11, 0.7), 1e-12 * r.initial_radius());
+}
+
+TEST(Sppm, SameSeedGivesBitIdenticalImage) {
+  LitPlane lp;
+  Bvh bvh(lp.scene);
+  EmitterTable emitters = build_emitter_table(lp.scene);
+  RenderContext ctx{lp.scene, bvh, emitters, lp.camera, 12, 12};
+  auto render = [&](uint64_t seed) {
+    SppmSettings s;
+    s.photons_per_pass = 2000;
+    s.seed = seed;
+    SppmRenderer r(ctx, s);
+    for (int i = 0; i < 3; ++i) r.run_iteration();
+    return r.image().rgb;
+  };
+  EXPECT_EQ(render(5), render(5));
+  EXPECT_NE(render(5), render(6));
+}
+
+}  // namespace
+}  // namespace ps
