@@ -93,18 +93,9 @@ MethodResult render_sppm(const RenderContext& ctx, const Args& args, const std::
 
   SppmRenderer renderer(ctx, sppm);
   try {
-    renderer.run_iteration();  // the first iteration fixes R_0 from the hit points
-  } catch (const InputError& e) {
+    run_progressive(renderer, run);
+  } catch (const InputError& e) {  // the first iteration's R_0 needs visible surfaces
     throw InputError(scene_path + ": " + e.what());
-  }
-  if (!run.quiet) std::fprintf(stderr, "sppm: initial radius R_0 = %.6g m\n", renderer.initial_radius());
-  double seconds = 0;
-  {
-    Timer t;
-    ProgressiveRunSettings rest = run;
-    // The first iteration ran above; run_progressive continues from it.
-    seconds = t.seconds();
-    seconds += run_progressive(renderer, rest);
   }
   if (args.has("--dump")) dump_sppm_state(renderer, ctx.width, ctx.height, args.text("--dump"));
 
@@ -125,7 +116,7 @@ MethodResult render_sppm(const RenderContext& ctx, const Args& args, const std::
       .add("kdtree_seconds", s.tree_seconds)
       .add("photon_pass_seconds", s.photon_seconds)
       .add("statistics_seconds", s.update_seconds);
-  r.image.metadata = {{"iterations", std::to_string(s.iterations)}, {"photon_paths", std::to_string(s.photon_paths)},
+  r.image.metadata = {{"iterations_run", std::to_string(s.iterations)}, {"photon_paths", std::to_string(s.photon_paths)},
                       {"initial_radius", std::to_string(renderer.initial_radius())}};
   return r;
 }

@@ -28,6 +28,7 @@ double run_progressive(SppmRenderer& renderer, const ProgressiveRunSettings& set
     renderer.run_iteration();
     render_seconds += t.seconds();
     const SppmStats& s = renderer.stats();
+    if (!settings.quiet && s.iterations == 1) std::fprintf(stderr, "sppm: initial radius R_0 = %.6g m\n", renderer.initial_radius());
     if (!settings.quiet && render_seconds - last_drawn >= 0.5) {
       last_drawn = render_seconds;
       std::fprintf(stderr, "\rsppm: iteration %lld, %llu photon paths, %.1f s", (long long)s.iterations,
