@@ -58,7 +58,7 @@ Comparison compare_with_brute_force(const Scene& scene, int rays, uint64_t seed)
   Comparison c;
   for (int i = 0; i < rays; ++i) {
     Ray ray;
-    ray.o = uniform_in_box(rng, b.lo - margin, b.hi + margin);
+    ray.o = uniform_in_box(rng, b.lo() - margin, b.hi() + margin);
     ray.d = uniform_on_sphere(rng);
     if (i % 10 == 0) {
       Real size = length(b.extent());
@@ -260,8 +260,9 @@ TEST(Bvh, TreeIsWellFormed) {
   for (size_t i = 0; i < tree.nodes.size(); ++i) {
     const BvhNode& n = tree.nodes[i];
     auto contains = [&](const Aabb& box) {
-      return n.bounds.lo.x <= box.lo.x && n.bounds.lo.y <= box.lo.y && n.bounds.lo.z <= box.lo.z &&
-             n.bounds.hi.x >= box.hi.x && n.bounds.hi.y >= box.hi.y && n.bounds.hi.z >= box.hi.z;
+      const Vec3 &lo = n.bounds.lo(), &hi = n.bounds.hi();
+      return lo.x <= box.lo().x && lo.y <= box.lo().y && lo.z <= box.lo().z && hi.x >= box.hi().x &&
+             hi.y >= box.hi().y && hi.z >= box.hi().z;
     };
     if (n.count > 0) {
       EXPECT_LE(n.count, kBvhMaxLeafTriangles);

@@ -10,16 +10,26 @@
 namespace ps {
 
 struct Aabb {
-  // Empty box (lo > hi): the first point grown into it becomes the box.
-  Vec3 lo{kInfinity, kInfinity, kInfinity};
-  Vec3 hi{-kInfinity, -kInfinity, -kInfinity};
+  // corner[0] is the minimum, corner[1] the maximum: an array, so that the
+  // slab test can pick the near corner of each axis by the ray's sign as an
+  // index instead of a branch. Empty (min > max): the first point grown
+  // into it becomes the box.
+  Vec3 corner[2] = {{kInfinity, kInfinity, kInfinity}, {-kInfinity, -kInfinity, -kInfinity}};
 
-  void grow(const Vec3& p) { lo = min(lo, p); hi = max(hi, p); }
-  void grow(const Aabb& b) { lo = min(lo, b.lo); hi = max(hi, b.hi); }
-  bool empty() const { return lo.x > hi.x || lo.y > hi.y || lo.z > hi.z; }
-  Vec3 extent() const { return empty() ? Vec3() : hi - lo; }
+  const Vec3& lo() const { return corner[0]; }
+  const Vec3& hi() const { return corner[1]; }
+  void grow(const Vec3& p) {
+    corner[0] = min(corner[0], p);
+    corner[1] = max(corner[1], p);
+  }
+  void grow(const Aabb& b) {
+    corner[0] = min(corner[0], b.corner[0]);
+    corner[1] = max(corner[1], b.corner[1]);
+  }
+  bool empty() const { return lo().x > hi().x || lo().y > hi().y || lo().z > hi().z; }
+  Vec3 extent() const { return empty() ? Vec3() : hi() - lo(); }
   // Halves first so that boxes near the float range do not overflow.
-  Vec3 center() const { return lo * Real(0.5) + hi * Real(0.5); }
+  Vec3 center() const { return lo() * Real(0.5) + hi() * Real(0.5); }
   Real surface_area() const {
     Vec3 e = extent();
     return 2 * (e.x * e.y + e.y * e.z + e.z * e.x);
@@ -30,7 +40,7 @@ struct Aabb {
 struct SlabRay {
   Vec3 o;
   Vec3 inv_d;      // 1/d per axis: +-inf for a zero component
-  int is_neg[3];   // 1 when the direction is negative on the axis (sign of -0 counts)
+  int is_neg[3];   // 1 when the direction is negative on the axis (-0 counts): the near corner
 
   explicit SlabRay(const Ray& ray) : o(ray.o), inv_d(1 / ray.d.x, 1 / ray.d.y, 1 / ray.d.z) {
     is_neg[0] = inv_d.x < 0;
@@ -53,12 +63,12 @@ constexpr Real kSlabFarScale = 1 + 2 * gamma(3);
 // is NaN, so such a slab leaves the interval unchanged (it does not
 // constrain the ray), which is the conservative answer.
 inline bool slab_test(const Aabb& b, const SlabRay& r, Real tmin, Real tmax) {
-  const Vec3& near_x = r.is_neg[0] ? b.hi : b.lo;
-  const Vec3& far_x = r.is_neg[0] ? b.lo : b.hi;
-  const Vec3& near_y = r.is_neg[1] ? b.hi : b.lo;
-  const Vec3& far_y = r.is_neg[1] ? b.lo : b.hi;
-  const Vec3& near_z = r.is_neg[2] ? b.hi : b.lo;
-  const Vec3& far_z = r.is_neg[2] ? b.lo : b.hi;
+  const Vec3& near_x = b.corner[r.is_neg[0]];
+  const Vec3& far_x = b.corner[1 - r.is_neg[0]];
+  const Vec3& near_y = b.corner[r.is_neg[1]];
+  const Vec3& far_y = b.corner[1 - r.is_neg[1]];
+  const Vec3& near_z = b.corner[r.is_neg[2]];
+  const Vec3& far_z = b.corner[1 - r.is_neg[2]];
   Real t0 = tmin, t1 = tmax;
   t0 = std::max(t0, (near_x.x - r.o.x) * r.inv_d.x);
   t0 = std::max(t0, (near_y.y - r.o.y) * r.inv_d.y);

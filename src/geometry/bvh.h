@@ -4,6 +4,12 @@
 // found by offset), traversed with a small fixed stack, nearer child first,
 // with the ray's precomputed inverse direction. Degenerate triangles are
 // left out; every other triangle keeps its scene number in the hits.
+//
+// Left out are the triangles flagged in Scene::degenerate and those whose
+// float normal is zero or not finite (no unit normal; has_unit_normal in
+// geometry/triangle_intersect.h). Of two hits at the same t (a shared edge,
+// coincident triangles) the lower triangle number wins, so the BVH and the
+// brute force return the same hit bit for bit whatever the visiting order.
 #pragma once
 
 #include <cstdint>

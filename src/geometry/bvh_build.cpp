@@ -70,8 +70,8 @@ class Builder {
     if (n == 1) return end;
     int ax = max_dimension(centroids.extent());
     *axis = ax;
-    Real lo = centroids.lo[ax];
-    Real extent = centroids.hi[ax] - lo;
+    Real lo = centroids.lo()[ax];
+    Real extent = centroids.hi()[ax] - lo;
     auto first = items_.begin() + std::ptrdiff_t(begin);
     auto last = items_.begin() + std::ptrdiff_t(end);
 

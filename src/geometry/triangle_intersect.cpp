@@ -13,9 +13,11 @@ bool make_watertight_ray(const Ray& ray, WatertightRay* out) {
   out->kx = kx;
   out->ky = ky;
   out->kz = kz;
-  out->sx = -ray.d[kx] / ray.d[kz];
-  out->sy = -ray.d[ky] / ray.d[kz];
+  // One division: the shear is the same for every triangle of the ray, so
+  // its rounding cannot open gaps between them.
   out->sz = 1 / ray.d[kz];
+  out->sx = -ray.d[kx] * out->sz;
+  out->sy = -ray.d[ky] * out->sz;
   return true;
 }
 
