@@ -132,6 +132,35 @@ Scene make_scene_with_degenerates() {
   return s;
 }
 
+TEST(SlabTest, BoundaryCasesAreInclusive) {
+  Aabb box;
+  box.grow(Vec3(0, 0, 0));
+  box.grow(Vec3(1, 2, 3));
+  auto ray = [](const Vec3& o, const Vec3& d) {
+    Ray r;
+    r.o = o;
+    r.d = d;
+    return r;
+  };
+  // Along +x inside the slab y, z: enters at t = 1, leaves at t = 2.
+  SlabRay r(ray({-1, 1, 1}, {1, 0, 0}));
+  EXPECT_TRUE(slab_test(box, r, 0, kInfinity));
+  EXPECT_TRUE(slab_test(box, r, 0, 1));   // tmax exactly at the entry
+  EXPECT_FALSE(slab_test(box, r, 0, next_down(1.0f)));
+  EXPECT_TRUE(slab_test(box, r, 2, 5));   // tmin exactly at the exit
+  EXPECT_FALSE(slab_test(box, r, 2.01f, 5));
+  // Lying exactly in the face planes y = 0 and z = 3 with a zero direction
+  // component there (0 * inf = NaN): still overlaps; +0 and -0 alike.
+  EXPECT_TRUE(slab_test(box, SlabRay(ray({-1, 0, 3}, {1, 0, 0})), 0, kInfinity));
+  EXPECT_TRUE(slab_test(box, SlabRay(ray({-1, 2, 0}, {1, -0.0f, -0.0f})), 0, kInfinity));
+  // Parallel to a slab but outside it: misses, with either zero sign.
+  EXPECT_FALSE(slab_test(box, SlabRay(ray({-1, 2.5f, 1}, {1, 0, 0})), 0, kInfinity));
+  EXPECT_FALSE(slab_test(box, SlabRay(ray({-1, -0.5f, 1}, {1, -0.0f, 0})), 0, kInfinity));
+  // Pointing away, and an origin inside (t0 < 0 < t1).
+  EXPECT_FALSE(slab_test(box, SlabRay(ray({-1, 1, 1}, {-1, 0, 0})), 0, kInfinity));
+  EXPECT_TRUE(slab_test(box, SlabRay(ray({0.5f, 1, 1}, normalize(Vec3(-1, 2, -3)))), 0, kInfinity));
+}
+
 TEST(Bvh, SyntheticScenesHaveTheExpectedShape) {
   // Guards the generators the other tests rely on: outward windings, closed.
   for (const Mesh& m : {test::make_icosphere(3), test::make_box_mesh({-1, -2, -3}, {4, 5, 6})}) {
