@@ -58,7 +58,7 @@ Comparison compare_with_brute_force(const Scene& scene, int rays, uint64_t seed)
   Comparison c;
   for (int i = 0; i < rays; ++i) {
     Ray ray;
-    ray.o = uniform_in_box(rng, b.lo - margin, b.hi + margin);
+    ray.o = uniform_in_box(rng, b.lo() - margin, b.hi() + margin);
     ray.d = uniform_on_sphere(rng);
     if (i % 10 == 0) {
       Real size = length(b.extent());
@@ -130,6 +130,35 @@ Scene make_scene_with_degenerates() {
     add_triangle(&s, a, a + Vec3(0.05f, 0, 0), a + Vec3(0, 0.05f, 0.01f));  // a real one after it
   }
   return s;
+}
+
+TEST(SlabTest, BoundaryCasesAreInclusive) {
+  Aabb box;
+  box.grow(Vec3(0, 0, 0));
+  box.grow(Vec3(1, 2, 3));
+  auto ray = [](const Vec3& o, const Vec3& d) {
+    Ray r;
+    r.o = o;
+    r.d = d;
+    return r;
+  };
+  // Along +x inside the slab y, z: enters at t = 1, leaves at t = 2.
+  SlabRay r(ray({-1, 1, 1}, {1, 0, 0}));
+  EXPECT_TRUE(slab_test(box, r, 0, kInfinity));
+  EXPECT_TRUE(slab_test(box, r, 0, 1));   // tmax exactly at the entry
+  EXPECT_FALSE(slab_test(box, r, 0, next_down(1.0f)));
+  EXPECT_TRUE(slab_test(box, r, 2, 5));   // tmin exactly at the exit
+  EXPECT_FALSE(slab_test(box, r, 2.01f, 5));
+  // Lying exactly in the face planes y = 0 and z = 3 with a zero direction
+  // component there (0 * inf = NaN): still overlaps; +0 and -0 alike.
+  EXPECT_TRUE(slab_test(box, SlabRay(ray({-1, 0, 3}, {1, 0, 0})), 0, kInfinity));
+  EXPECT_TRUE(slab_test(box, SlabRay(ray({-1, 2, 0}, {1, -0.0f, -0.0f})), 0, kInfinity));
+  // Parallel to a slab but outside it: misses, with either zero sign.
+  EXPECT_FALSE(slab_test(box, SlabRay(ray({-1, 2.5f, 1}, {1, 0, 0})), 0, kInfinity));
+  EXPECT_FALSE(slab_test(box, SlabRay(ray({-1, -0.5f, 1}, {1, -0.0f, 0})), 0, kInfinity));
+  // Pointing away, and an origin inside (t0 < 0 < t1).
+  EXPECT_FALSE(slab_test(box, SlabRay(ray({-1, 1, 1}, {-1, 0, 0})), 0, kInfinity));
+  EXPECT_TRUE(slab_test(box, SlabRay(ray({0.5f, 1, 1}, normalize(Vec3(-1, 2, -3)))), 0, kInfinity));
 }
 
 TEST(Bvh, SyntheticScenesHaveTheExpectedShape) {
@@ -260,8 +289,9 @@ TEST(Bvh, TreeIsWellFormed) {
   for (size_t i = 0; i < tree.nodes.size(); ++i) {
     const BvhNode& n = tree.nodes[i];
     auto contains = [&](const Aabb& box) {
-      return n.bounds.lo.x <= box.lo.x && n.bounds.lo.y <= box.lo.y && n.bounds.lo.z <= box.lo.z &&
-             n.bounds.hi.x >= box.hi.x && n.bounds.hi.y >= box.hi.y && n.bounds.hi.z >= box.hi.z;
+      const Vec3 &lo = n.bounds.lo(), &hi = n.bounds.hi();
+      return lo.x <= box.lo().x && lo.y <= box.lo().y && lo.z <= box.lo().z && hi.x >= box.hi().x &&
+             hi.y >= box.hi().y && hi.z >= box.hi().z;
     };
     if (n.count > 0) {
       EXPECT_LE(n.count, kBvhMaxLeafTriangles);
