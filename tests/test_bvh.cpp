@@ -8,6 +8,7 @@
 
 #include "geometry/aabb.h"
 #include "geometry/bvh.h"
+#include "scene/gltf_reader.h"
 #include "geometry/bvh_build.h"
 #include "geometry/triangle_intersect.h"
 #include "math/rng.h"
@@ -400,6 +401,22 @@ TEST(Bvh, WatertightAtEdgesAndVerticesOfBox) {
   EXPECT_EQ(slipped_rays(far, Vec3(-1.2f, -0.6f, -2) + Vec3(1000, -2000, 3000),
                          Vec3(0.8f, 1, 0.2f) + Vec3(1000, -2000, 3000), 5, 10000, 9),
             0);
+}
+
+}  // namespace
+}  // namespace ps
+
+namespace ps {
+namespace {
+
+// The three committed scenes: 100,000 random rays each, BVH against brute force.
+TEST(Bvh, MatchesBruteForceOnTheProjectScenes) {
+  for (const char* name : {"door", "darkroom", "cornell"}) {
+    Scene s = read_gltf(std::string(PHOTONSHOOT_SOURCE_DIR) + "/scenes/" + name + ".gltf");
+    Comparison c = compare_with_brute_force(s, 100000, 7);
+    EXPECT_EQ(c.mismatches, 0) << name << ": " << c.first_mismatch;
+    EXPECT_GT(c.hits, c.rays / 4) << name;  // rays start around the scene too, so some miss it
+  }
 }
 
 }  // namespace
