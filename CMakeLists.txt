@@ -51,8 +51,20 @@ foreach(test_source ${PHOTONSHOOT_TESTS})
     PHOTONSHOOT_BINARY="$<TARGET_FILE:photonshoot>"
     GENERATE_SCENES_BINARY="$<TARGET_FILE:generate_scenes>")
   add_dependencies(${test_name} photonshoot generate_scenes)
-  gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  target_compile_definitions(${test_name} PRIVATE PHOTONSHOOT_TEST_DATA_DIR="${CMAKE_BINARY_DIR}/test-data")
+  set(fixture "")
+  if(test_name STREQUAL "test_sppm_cornell")
+    set(fixture FIXTURES_REQUIRED cornell_reference)
+  endif()
+  gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ${fixture})
 endforeach()
+
+# The long path-traced Cornell reference the SPPM tests compare with, made
+# once per ctest run by the program itself (tests/test_sppm_cornell.cpp).
+add_test(NAME CornellReference32
+  COMMAND photonshoot render ${CMAKE_SOURCE_DIR}/scenes/cornell.gltf --method pt --spp 2048 --width 32 --height 32
+          --max-depth 16 --seed 99 --quiet --out ${CMAKE_BINARY_DIR}/test-data/cornell_pt_32.exr)
+set_tests_properties(CornellReference32 PROPERTIES FIXTURES_SETUP cornell_reference)
 
 # Benchmarks (make bench): built here, never run by ctest.
 file(GLOB PHOTONSHOOT_BENCHES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/bench/bench_*.cpp)

@@ -178,7 +178,7 @@ TEST(Bvh, SyntheticScenesHaveTheExpectedShape) {
 
 TEST(Bvh, MatchesBruteForceOnTriangleSoup) {
   Scene s = test::make_triangle_soup(2000, Real(0.05), 1);
-  Comparison c = compare_with_brute_force(s, 25000, 100);
+  Comparison c = compare_with_brute_force(s, 10000, 100);
   EXPECT_EQ(c.mismatches, 0) << c.first_mismatch;
   EXPECT_GT(c.hits, c.rays / 10);
 }

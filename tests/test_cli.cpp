@@ -108,5 +108,47 @@ TEST(Cli, RenderIsBitIdenticalForTheSameSeedAndCompareReportsZero) {
     EXPECT_NE(other.output.find(metric), std::string::npos) << metric;
 }
 
+
+// SPPM's side files: the convergence CSV with a row per checkpoint, the
+// checkpoint images, the statistics and the oracle dumps.
+TEST(Cli, UpsWritesConvergenceCheckpointsStatsAndDumps) {
+  std::string dir = scratch_dir("ups-files");
+  std::string scene = source_path("scenes/cornell.gltf");
+  ASSERT_EQ(run_cli("render " + scene + " --method pt --spp 4 --width 16 --height 16 --quiet --out " + dir + "/ref.exr").status, 0);
+  CliResult r = run_cli("render " + scene + " --method ups --iterations 5 --photons 2000 --width 16 --height 16 --quiet" +
+                        " --reference " + dir + "/ref.exr --stats " + dir + "/s.json --dump " + dir + "/dump --out " + dir +
+                        "/ups.exr");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::string csv = read_file_bytes(dir + "/ups.convergence.csv");
+  EXPECT_EQ(csv.compare(0, 47, "iteration,photon_paths,render_seconds,rmse,relm"), 0) << csv;
+  EXPECT_EQ(count_lines(csv), 4) << csv;  // header + iterations 1, 2, 4
+  EXPECT_NE(csv.find("\n4,8000,"), std::string::npos) << csv;
+  for (const char* f : {"/ups.iter0001.exr", "/ups.iter0002.exr", "/ups.iter0004.exr", "/dump/radius.exr",
+                        "/dump/photon_count.exr", "/dump/flux.exr", "/dump/hit_points.csv"})
+    EXPECT_TRUE(std::filesystem::exists(dir + f)) << f;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/ups.iter0005.exr"));
+  std::string hits = read_file_bytes(dir + "/dump/hit_points.csv");
+  EXPECT_GT(count_lines(hits), 200);  // nearly every one of the 256 pixels sees a diffuse surface
+  std::string stats = read_file_bytes(dir + "/s.json");
+  for (const char* key : {"\"visible_share\"", "\"photon_paths\": 10000", "\"initial_radius\"", "\"peak_memory_mib\"",
+                          "\"photon_pass_seconds\""})
+    EXPECT_NE(stats.find(key), std::string::npos) << key;
+  Image radius = read_exr(dir + "/dump/radius.exr");
+  EXPECT_EQ(radius.width, 16);
+}
+
+TEST(Cli, UpsRefusesAnEndlessRunAndAReferenceOfAnotherSize) {
+  std::string dir = scratch_dir("ups-refusals");
+  std::string scene = source_path("scenes/cornell.gltf");
+  CliResult endless = run_cli("render " + scene + " --method ups --iterations 0 --quiet --out " + dir + "/a.exr");
+  EXPECT_EQ(endless.status, 2);
+  EXPECT_NE(endless.output.find("never ends"), std::string::npos) << endless.output;
+  ASSERT_EQ(run_cli("render " + scene + " --method pt --spp 1 --width 8 --height 8 --quiet --out " + dir + "/ref.exr").status, 0);
+  CliResult size = run_cli("render " + scene + " --method ups --width 16 --height 16 --quiet --reference " + dir +
+                           "/ref.exr --out " + dir + "/b.exr");
+  EXPECT_EQ(size.status, 2);
+  EXPECT_NE(size.output.find("ref.exr"), std::string::npos) << size.output;
+}
+
 }  // namespace
 }  // namespace ps

@@ -1,4 +1,4 @@
-// The glTF reader on real Khronos samples (/shared/gltf-samples) and on
+// The glTF reader on real Khronos samples (../shared/gltf-samples) and on
 // hand-made files (tests/data/README.md) whose expected numbers are worked
 // out by hand in the comments beside each check.
 #include <gtest/gtest.h>

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "cli_runner.h"
+#include "image/exr_io.h"
 #include "image/metrics.h"
 #include "render/pt/path_tracer.h"
 #include "scene/gltf_reader.h"
@@ -29,8 +30,13 @@ const Cornell& cornell() {
   return c;
 }
 
+// The path-traced reference (2048 paths per pixel, seed 99), rendered once
+// per ctest run by the fixture CornellReference32 (CMakeLists.txt) with the
+// same settings as here; run alone, the test renders it itself.
 const Image& reference() {
   static const Image image = [] {
+    const std::string path = std::string(PHOTONSHOOT_TEST_DATA_DIR) + "/cornell_pt_32.exr";
+    if (std::filesystem::exists(path)) return read_exr(path);
     PathTracerSettings s;
     s.spp = 2048;
     s.max_depth = 16;

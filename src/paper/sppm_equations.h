@@ -1,7 +1,7 @@
 // The seed paper's SPPM statistics (Section 3, Eqs. (1)-(5); Section 4.3,
 // Eq. (13)) and the standard SPPM radiance estimate, one small function per
 // equation. Readings and degenerate cases follow
-// /work/shared/paper/equations.md (quoted as "equations.md" below);
+// ../shared/paper/equations.md (quoted as "equations.md" below);
 // notes/equations.md maps every equation to its function and its tests.
 //
 // Convention: "Eq. (n)" is the seed paper's numbering. Iterations are

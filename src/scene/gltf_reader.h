@@ -1,4 +1,4 @@
-// glTF 2.0 reader (tinygltf from Debian) following /shared/scenes.md:
+// glTF 2.0 reader (tinygltf from Debian) following ../shared/scenes.md:
 // default scene, node hierarchy and transforms, mode-4 triangles numbered as
 // in conventions/rays-hits.md, sparse accessors applied, perspective
 // cameras in node order, materials mapped to diffuse / mirror / glass /
