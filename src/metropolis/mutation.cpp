@@ -1,0 +1,43 @@
+#include "metropolis/mutation.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "paper/metropolis_equations.h"
+
+namespace ps {
+
+Real wrap_to_unit_interval(double v) {
+  if (!(v > -1 && v < 2))
+    throw std::invalid_argument("mutation: " + std::to_string(v) + " is outside (-1, 2)");
+  if (v >= 1) v -= 1;
+  if (v < 0) v += 1;  // may give exactly 1.0 for v = -tiny: handled below
+  Real r = Real(v);
+  // [1 - 2^-25, 1] rounds to 1.0f, which on the torus is the point 0: the
+  // nearest float of [0, 1) to those values, going round the circle.
+  return r < Real(1) ? r : Real(0);
+}
+
+Real mutate_coordinate(Real u, bool positive, double offset) {
+  if (!(u >= 0 && u < 1))
+    throw std::invalid_argument("mutation: coordinate " + std::to_string(u) +
+                                " is outside [0, 1)");
+  if (!(offset >= 0 && offset < 1))
+    throw std::invalid_argument("mutation: offset " + std::to_string(offset) +
+                                " is outside [0, 1)");
+  return wrap_to_unit_interval(positive ? double(u) + offset : double(u) - offset);
+}
+
+void mutate_primary_sample(Rng& rng, double d, const Real* u, Real* u_out, size_t n) {
+  if (!(d > 0) || !std::isfinite(d))
+    throw std::invalid_argument("mutation: size d must be finite and > 0, got " +
+                                std::to_string(d));
+  for (size_t j = 0; j < n; ++j) {
+    bool positive = rng.uniform() < Real(0.5);
+    double xi = rng.uniform_double();
+    u_out[j] = mutate_coordinate(u[j], positive, mutation_offset(xi, d));
+  }
+}
+
+}  // namespace ps
