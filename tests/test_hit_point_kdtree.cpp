@@ -110,6 +110,27 @@ TEST(HitPointKdTree, RandomContainingMatchesBruteForce) {
   EXPECT_GT(found, 10000u);  // the queries do hit something: the test is not vacuous
 }
 
+// The filtered early-exit queries (RAPT's and the paper's visibility tests)
+// agree with brute force filtered by the same predicate.
+TEST(HitPointKdTree, FilteredAnyQueriesMatchBruteForce) {
+  HitPoints h = random_hit_points(5);
+  HitPointKdTree tree(h.p, h.r);
+  auto odd = [](uint32_t j) { return j % 2 == 1; };
+  size_t mismatches = 0, positives = 0;
+  const Real d = Real(0.01);
+  for (const Vec3& q : random_queries(h, 6, 10000)) {
+    bool want_containing = false, want_within = false;
+    for (uint32_t j : brute_containing(h, q)) want_containing |= odd(j);
+    for (uint32_t j : brute_within(h, q, d)) want_within |= odd(j);
+    mismatches += tree.any_containing_if(q, odd) != want_containing;
+    mismatches += tree.any_within_if(q, d, odd) != want_within;
+    positives += want_containing + want_within;
+  }
+  EXPECT_EQ(mismatches, 0u);
+  EXPECT_GT(positives, 1000u);
+  EXPECT_FALSE(tree.any_containing_if(h.p[1], [](uint32_t) { return false; }));
+}
+
 TEST(HitPointKdTree, RandomWithinMatchesBruteForce) {
   HitPoints h = random_hit_points(3);
   HitPointKdTree tree(h.p, h.r);

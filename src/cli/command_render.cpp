@@ -9,6 +9,7 @@
 #include "geometry/bvh.h"
 #include "image/exr_io.h"
 #include "image/png_preview.h"
+#include "maps/map_dump.h"
 #include "render/eyelight.h"
 #include "render/pt/path_tracer.h"
 #include "scene/emitters.h"
@@ -73,6 +74,27 @@ MethodResult render_sppm(const RenderContext& ctx, const Args& args, const std::
   std::string rule = args.text("--radius-rule");
   if (rule != "kz" && rule != "ppm") throw InputError("--radius-rule: unknown rule '" + rule + "' (kz, ppm)");
   sppm.radius_rule = rule == "kz" ? RadiusRule::kz : RadiusRule::ppm;
+  const std::string method = args.text("--method");
+  sppm.shooting = method == "ups" ? PhotonShooting::ups : method == "rapt" ? PhotonShooting::rapt : PhotonShooting::ours;
+  std::string exchange = args.text("--exchange");
+  if (exchange != "paper" && exchange != "mh") throw InputError("--exchange: unknown rule '" + exchange + "' (paper, mh)");
+  sppm.metropolis.exchange = exchange == "paper" ? ExchangeRule::paper : ExchangeRule::mh;
+  std::string normalization = args.text("--normalization");
+  if (normalization != "frozen" && normalization != "running")
+    throw InputError("--normalization: unknown mode '" + normalization + "' (frozen, running)");
+  sppm.metropolis.normalization = normalization == "frozen" ? NormalizationMode::frozen : NormalizationMode::running;
+  sppm.metropolis.initial_candidates = int(args.integer("--initial-state", 1, 1 << 20));
+  sppm.preprocess_passes = int(args.integer("--preprocess-passes", 0, 1 << 20));
+  sppm.visibility_radius = args.real("--visibility-radius", 0, 1e30);
+  sppm.maps.delta = args.real("--delta", 1e-9, 1.0);
+  sppm.maps.k = args.real("--k", 0, 1e6);
+  sppm.maps.median_window = int(args.integer("--median-window", 1, 99));
+  if (sppm.maps.median_window % 2 == 0) throw InputError("--median-window: " + std::to_string(sppm.maps.median_window) + " is even; the window needs a centre pixel");
+  std::string rho_mid = args.text("--rho-mid");
+  if (rho_mid == "mean") sppm.maps.rho_mid = RhoMid::mean;
+  else if (rho_mid == "median") sppm.maps.rho_mid = RhoMid::median;
+  else if (rho_mid == "midrange") sppm.maps.rho_mid = RhoMid::mid_range;
+  else throw InputError("--rho-mid: unknown reading '" + rho_mid + "' (mean, median, midrange)");
 
   ProgressiveRunSettings run;
   run.iterations = args.integer("--iterations", 0, 1LL << 40);
@@ -97,7 +119,13 @@ MethodResult render_sppm(const RenderContext& ctx, const Args& args, const std::
   } catch (const InputError& e) {  // the first iteration's R_0 needs visible surfaces
     throw InputError(scene_path + ": " + e.what());
   }
-  if (args.has("--dump")) dump_sppm_state(renderer, ctx.width, ctx.height, args.text("--dump"));
+  for (const std::string& w : renderer.warnings()) std::fprintf(stderr, "%s: warning: %s\n", scene_path.c_str(), w.c_str());
+  if (args.has("--dump")) {
+    const std::string dir = args.text("--dump");
+    dump_sppm_state(renderer, ctx.width, ctx.height, dir);
+    if (renderer.maps()) dump_importance_maps(*renderer.maps(), dir);
+    dump_photon_distribution(renderer.photons_per_pixel(), ctx.width, ctx.height, dir + "/photon_distribution");
+  }
 
   const SppmStats& s = renderer.stats();
   MethodResult r;
@@ -111,11 +139,47 @@ MethodResult render_sppm(const RenderContext& ctx, const Args& args, const std::
       .add("photons_counted", s.photons_counted)
       .add("hit_points", s.hit_points)
       .add("eye_rays", s.eye_rays)
-      .add("photon_rays", s.photon_rays);
+      .add("photon_rays", s.photon_rays)
+      .add("uniform_pass_paths", s.uniform_pass_paths)
+      .add("uniform_pass_visible_share", SppmStats::share(s.uniform_pass_visible, s.uniform_pass_paths))
+      .add("chain_paths", s.chain_paths)
+      .add("chain_recorded_visible_share", SppmStats::share(s.chain_visible, s.chain_paths))
+      .add("chain_candidates", s.chain_candidates)
+      .add("chain_candidates_visible_share_rvis", SppmStats::share(s.chain_candidates_visible, s.chain_candidates))
+      .add("visibility_radius", double(renderer.visibility_radius()));
+  if (!s.chain_passes.empty()) {
+    // Per pass (the chain passes): acceptance, mutation size d, exchanges,
+    // the image scale (f or visible/all) and both visible shares.
+    std::vector<double> iteration, acceptance, d, exchanges, scale, recorded_share, candidate_share;
+    uint64_t mutations = 0, accepted = 0, exchanged = 0;
+    for (const ChainPassRecord& p : s.chain_passes) {
+      iteration.push_back(double(p.iteration));
+      acceptance.push_back(SppmStats::share(p.mutations_accepted, p.mutations));
+      d.push_back(p.mutation_size);
+      exchanges.push_back(double(p.exchanges));
+      scale.push_back(p.image_scale);
+      recorded_share.push_back(SppmStats::share(p.recorded_visible, p.steps));
+      candidate_share.push_back(SppmStats::share(p.candidates_visible, p.candidates));
+      mutations += p.mutations;
+      accepted += p.mutations_accepted;
+      exchanged += p.exchanges;
+    }
+    r.counters.add("acceptance_rate", SppmStats::share(accepted, mutations))
+        .add("mutations", mutations)
+        .add("exchanges", exchanged)
+        .add("mutation_size", s.chain_passes.back().mutation_size)
+        .add("image_scale", s.chain_passes.back().image_scale);
+    JsonObject passes;
+    passes.add("iteration", iteration).add("acceptance_rate", acceptance).add("mutation_size", d)
+        .add("exchanges", exchanges).add("image_scale", scale).add("recorded_visible_share", recorded_share)
+        .add("candidates_visible_share_rvis", candidate_share);
+    r.counters.add("chain_passes", passes);
+  }
   r.timings.add("eye_pass_seconds", s.eye_seconds)
       .add("kdtree_seconds", s.tree_seconds)
       .add("photon_pass_seconds", s.photon_seconds)
-      .add("statistics_seconds", s.update_seconds);
+      .add("statistics_seconds", s.update_seconds)
+      .add("map_seconds", s.map_seconds);
   r.image.metadata = {{"iterations_run", std::to_string(s.iterations)}, {"photon_paths", std::to_string(s.photon_paths)},
                       {"initial_radius", std::to_string(renderer.initial_radius())}};
   return r;
@@ -126,8 +190,9 @@ MethodResult render_sppm(const RenderContext& ctx, const Args& args, const std::
 int run_render(const Args& args) {
   const std::string& scene_path = args.positional[0];
   const std::string method = args.text("--method");
-  if (method != "pt" && method != "ups" && method != "eyelight")
-    throw InputError("--method: unknown method '" + method + "' (pt, ups, eyelight)");
+  const bool sppm = method == "ups" || method == "rapt" || method == "ours";
+  if (method != "pt" && method != "eyelight" && !sppm)
+    throw InputError("--method: unknown method '" + method + "' (pt, ups, rapt, ours, eyelight)");
   const int width = int(args.integer("--width", 1, 16384));
   const int height = int(args.integer("--height", 1, 16384));
   const int camera_index = int(args.integer("--camera", 0, 1 << 20));
@@ -150,7 +215,7 @@ int run_render(const Args& args) {
   Timer render_timer;
   MethodResult result;
   if (method == "pt") result = render_pt(ctx, args);
-  else if (method == "ups") result = render_sppm(ctx, args, scene_path);
+  else if (sppm) result = render_sppm(ctx, args, scene_path);
   else result.image = render_eye_light(ctx);
   double render_seconds = render_timer.seconds();
 

@@ -11,7 +11,8 @@ namespace ps {
 
 const std::vector<OptionSpec>& option_table() {
   static const std::vector<OptionSpec> table = {
-      {"--method", "NAME", "pt", "render", "pt (path-traced reference), ups (SPPM, uniform photon shooting), eyelight (preview)"},
+      {"--method", "NAME", "pt", "render",
+       "pt (path-traced reference); SPPM with ups (uniform photon shooting), rapt, or ours (the paper's method); eyelight (preview)"},
       {"--spp", "N", "16", "render", "pt: paths per pixel"},
       {"--iterations", "N", "16", "render", "sppm: iterations (eye pass + photon pass each)"},
       {"--seconds", "T", "0", "render", "sppm: stop after T seconds of rendering (0: no time limit)"},
@@ -21,6 +22,15 @@ const std::vector<OptionSpec>& option_table() {
       {"--radius-rule", "RULE", "kz", "render", "sppm: kz (Eq. (13), as the paper renders) or ppm (Eq. (2))"},
       {"--reference", "REF.exr", "", "render", "sppm: write RMSE/relMSE per checkpoint (iterations 1, 2, 4, ...) to OUT.convergence.csv"},
       {"--dump", "DIR", "", "render", "sppm: dump the last iteration's hit points and the per-pixel statistics (notes/formats.md)"},
+      {"--exchange", "RULE", "paper", "render", "rapt/ours: replica exchange: paper (a visible uniform path becomes the state, as published) or mh (accepted with min(1, F(y)/F(x)))"},
+      {"--normalization", "MODE", "frozen", "render", "ours: f of Eq. (11) frozen after 10 iterations (paper) or running"},
+      {"--initial-state", "K", "1", "render", "rapt/ours: 1: first visible uniform path (paper); K > 1: resampled by F among K uniform paths"},
+      {"--preprocess-passes", "N", "10", "render", "ours: UPS passes before the maps, pooled into the image (paper: 10)"},
+      {"--visibility-radius", "R", "0", "render", "ours: fixed visibility radius r_vis >= R_0 (0: R_0, four pixel footprints; Section 4.3)"},
+      {"--delta", "D", "0.3", "render", "ours: delta of Eq. (9) (paper: 0.3)"},
+      {"--k", "K", "4", "render", "ours: k of Eq. (9) (paper: 4)"},
+      {"--rho-mid", "READING", "mean", "render", "ours: rho_mid of Eq. (9): mean, median or midrange"},
+      {"--median-window", "W", "3", "render", "ours: median filter window of the maps, odd (3: 3x3)"},
       {"--width", "W", "256", "render", "image width in pixels"},
       {"--height", "H", "256", "render", "image height in pixels"},
       {"--seed", "S", "1", "render", "random seed: the same seed and arguments give a bit-identical image"},

@@ -81,10 +81,23 @@ class HitPointKdTree {
     return traverse(q, OwnRadii{}, [](uint32_t) { return true; });
   }
 
+  // Whether some hit point j has q within r_j of p_j and accept(j) true;
+  // stops at the first (RAPT's visibility: a photon that would count).
+  template <typename Accept>
+  bool any_containing_if(const Vec3& q, Accept&& accept) const {
+    return traverse(q, OwnRadii{}, [&](uint32_t j) { return bool(accept(j)); });
+  }
+
   // Calls visit(j) for every hit point j within distance d of q (d >= 0).
   template <typename Visit>
   void for_each_within(const Vec3& q, Real d, Visit&& visit) const {
     traverse(q, FixedRadius{checked_radius(d)}, [&](uint32_t j) { visit(j); return false; });
+  }
+  // Whether some hit point j within distance r of q has accept(j) true;
+  // stops at the first (the paper's U(p) under the fixed radius r_vis).
+  template <typename Accept>
+  bool any_within_if(const Vec3& q, Real r, Accept&& accept) const {
+    return traverse(q, FixedRadius{checked_radius(r)}, [&](uint32_t j) { return bool(accept(j)); });
   }
   // Whether some hit point lies within distance r of q (r >= 0); stops at
   // the first.

@@ -1,5 +1,8 @@
 #include "sppm/sppm_renderer.h"
 
+#include <algorithm>
+#include <stdexcept>
+
 #include "math/rng.h"
 #include "util/timer.h"
 
@@ -16,8 +19,14 @@ SppmRenderer::SppmRenderer(const RenderContext& ctx, const SppmSettings& setting
     : ctx_(ctx), settings_(settings) {
   const size_t pixels = size_t(ctx.width) * size_t(ctx.height);
   pixels_.assign(pixels, SppmPixelStats{});
+  chain_tau_.assign(pixels, Rgb());
   emission_sum_.assign(pixels, Rgb());
+  photons_per_pixel_.assign(pixels, 0.0);
   u_.assign(size_t(photon_path_dimension(settings.max_depth)), 0);
+  if (settings.preprocess_passes < 0) throw std::invalid_argument("SPPM: preprocess passes must be >= 0");
+  if (settings.shooting != PhotonShooting::ups)
+    shooter_ = std::make_unique<MetropolisShooter>(ctx, settings.shooting, settings.metropolis, settings.max_depth,
+                                                   settings.seed);
 }
 
 void SppmRenderer::run_iteration() {
@@ -37,14 +46,18 @@ void SppmRenderer::run_iteration() {
   build_tree();
   stats_.tree_seconds += t.seconds();
 
-  // 3. Photon pass.
+  // 3. Photon pass: UPS, or (after the paper's UPS preprocessing and maps) the chain.
+  const bool chain_pass = settings_.shooting == PhotonShooting::rapt ||
+                          (settings_.shooting == PhotonShooting::ours && i > settings_.preprocess_passes);
+  if (chain_pass && settings_.shooting == PhotonShooting::ours && !maps_) build_maps();
   t.reset();
-  uniform_photon_pass();
+  if (chain_pass) chain_photon_pass();
+  else uniform_photon_pass();
   stats_.photon_seconds += t.seconds();
 
   // 4. Per-pixel statistics.
   t.reset();
-  update_statistics();
+  update_statistics(chain_pass);
   stats_.update_seconds += t.seconds();
 }
 
@@ -62,19 +75,43 @@ void SppmRenderer::fix_initial_radius() {
   }
   R_floor_ = radius_floor(R0_);
   for (SppmPixelStats& s : pixels_) s.R = R0_;
+  // r_vis = R_0 unless overridden; never below R_0, the largest radius any
+  // hit point will have (both radius rules only shrink).
+  r_vis_ = Real(settings_.visibility_radius > 0 ? settings_.visibility_radius : R0_);
+  if (r_vis_ < Real(R0_))
+    throw std::invalid_argument("the visibility radius must be >= the initial radius R_0 (Section 4.3)");
 }
 
 void SppmRenderer::build_tree() {
   std::vector<Vec3> positions;
-  std::vector<Real> radii;
   positions.reserve(eye_.hit_points.size());
-  radii.reserve(eye_.hit_points.size());
+  radii_.clear();
   for (const HitPoint& hp : eye_.hit_points) {
     positions.push_back(hp.p);
-    radii.push_back(Real(pixels_[size_t(hp.pixel)].R));
+    radii_.push_back(Real(pixels_[size_t(hp.pixel)].R));
   }
-  tree_.build(positions, radii);
+  tree_.build(positions, radii_);
   sums_.reset(eye_.hit_points.size());
+}
+
+// The paper's maps (Sections 3.1-3.3) from this iteration's hit points and
+// the statistics of the UPS passes so far; M then comes from them.
+void SppmRenderer::build_maps() {
+  Timer t;
+  maps_ = std::make_unique<ImportanceMaps>(
+      build_importance_maps(eye_.hit_points, ctx_.width, ctx_.height, R0_, pixels_, settings_.maps));
+  if (maps_->scale_was_flat)
+    warnings_.push_back("no photon reached a visible point in the UPS passes (rho_mid = 0): scale map S = 1, M = V");
+  // A pixel without a hit point when the maps were built may have one
+  // later; it gets the smallest m of the map, never 0, so F > 0 wherever a
+  // photon can contribute (else that light would be lost: bias).
+  ValidRange range = valid_range(maps_->scalar);
+  double floor_m = range.count ? range.min : 1.0;
+  if (!(floor_m > 0)) floor_m = 1.0;
+  std::vector<double> m(maps_->scalar.value.size());
+  for (size_t p = 0; p < m.size(); ++p) m[p] = maps_->scalar.valid[p] ? std::max(maps_->scalar.value[p], floor_m) : floor_m;
+  shooter_->set_scalar_importance(std::move(m));
+  stats_.map_seconds += t.seconds();
 }
 
 // UPS: every path is a fresh uniform vector u, weight 1/F = 1 (Eq. (3)).
@@ -85,28 +122,50 @@ void SppmRenderer::uniform_photon_pass() {
     trace_photon_path(ctx_, u_.data(), settings_.max_depth, &path_);
     size_t counted = record_photon_path(path_, 1.0, eye_.hit_points, tree_, ctx_.scene, &sums_);
     ++stats_.photon_paths;
+    ++stats_.uniform_pass_paths;
     stats_.visible_paths += counted > 0;
+    stats_.uniform_pass_visible += counted > 0;
     stats_.photons_deposited += path_.deposits.size();
     stats_.photons_counted += counted;
     stats_.photon_rays += uint64_t(path_.segments);
   }
 }
 
-void SppmRenderer::update_statistics() {
+// RAPT or the paper's method: one chain step per path slot.
+void SppmRenderer::chain_photon_pass() {
+  ChainPassRecord r = shooter_->run_pass(stats_.iterations, settings_.photons_per_pass, eye_.hit_points, radii_, tree_,
+                                         r_vis_, &sums_);
+  stats_.photon_paths += r.steps;
+  stats_.chain_paths += r.steps;
+  stats_.visible_paths += r.recorded_visible;
+  stats_.chain_visible += r.recorded_visible;
+  stats_.chain_candidates += r.candidates;
+  stats_.chain_candidates_visible += r.candidates_visible;
+  stats_.chain_passes.push_back(r);
+}
+
+void SppmRenderer::update_statistics(bool chain_pass) {
   for (size_t p = 0; p < pixels_.size(); ++p) {
     int32_t j = eye_.hit_point_of_pixel[p];
     double M = j >= 0 ? sums_.M[size_t(j)] : 0.0;
     Rgb phi = j >= 0 ? sums_.phi[size_t(j)] : Rgb();
-    update_pixel_statistics(pixels_[p], M, phi, settings_.radius_rule, stats_.iterations, settings_.alpha, R_floor_);
+    photons_per_pixel_[p] += M;
+    double R_i = pixels_[p].R;
+    // Eq. (1), (13) or (2), (4); a chain pass's flux goes to its own sum,
+    // shrunk by the same radius ratio (Eq. (4)).
+    update_pixel_statistics(pixels_[p], M, chain_pass ? Rgb() : phi, settings_.radius_rule, stats_.iterations,
+                            settings_.alpha, R_floor_);
+    chain_tau_[p] = shared_flux_update(chain_tau_[p], chain_pass ? phi : Rgb(), pixels_[p].R, R_i);
   }
 }
 
 Image SppmRenderer::image() const {
   Image image(ctx_.width, ctx_.height);
   const double iterations = double(stats_.iterations);
+  const double chain_scale = shooter_ ? shooter_->image_scale() : 0.0;
   for (size_t p = 0; p < pixels_.size(); ++p) {
     Rgb L = iterations > 0 ? emission_sum_[p] / iterations : Rgb();
-    L += sppm_radiance(pixels_[p].tau, pixels_[p].R, double(stats_.photon_paths));
+    L += sppm_radiance(pixels_[p].tau + chain_tau_[p] * chain_scale, pixels_[p].R, double(stats_.photon_paths));
     image.rgb[3 * p] = float(L.r);
     image.rgb[3 * p + 1] = float(L.g);
     image.rgb[3 * p + 2] = float(L.b);

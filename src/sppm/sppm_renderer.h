@@ -4,19 +4,27 @@
 //   2. kd-tree over the hit points with their radii      (sppm/hit_point_kdtree)
 //   3. photon pass: trace paths, record their photons    (sppm/photon_path, photon_gather)
 //   4. statistics update, Eq. (1), (2) or (13), (4)      (paper/sppm_equations)
-// Photon shooting here is uniform (UPS, F = 1); the Metropolis methods
-// replace phase 3's path source and weights.
+// Phase 3 shoots photons one of three ways (--method): uniform (UPS,
+// F = 1), RAPT, or the paper's method (sppm/metropolis_shooter.h). The
+// paper's method first runs UPS passes, builds its maps from them
+// (maps/importance_maps.h) and pools those passes into the image:
+// each kind of pass keeps its own flux sum tau, both shrunk by Eq. (4),
+// combined over the total N_paths at display time (equations.md).
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
+#include <memory>
+
 #include "image/image.h"
+#include "maps/importance_maps.h"
 #include "paper/sppm_equations.h"
 #include "render/render_context.h"
 #include "sppm/eye_pass.h"
 #include "sppm/hit_point_kdtree.h"
 #include "sppm/photon_gather.h"
+#include "sppm/metropolis_shooter.h"
 #include "sppm/photon_path.h"
 
 namespace ps {
@@ -28,19 +36,30 @@ struct SppmSettings {
   uint64_t seed = 1;
   double initial_radius = 0;     // R_0; 0: four pixel footprints (equations.md)
   RadiusRule radius_rule = RadiusRule::kz;  // Eq. (13), as the paper renders
+  PhotonShooting shooting = PhotonShooting::ups;
+  MetropolisSettings metropolis;            // rapt and ours
+  int preprocess_passes = 10;               // ours: UPS passes before the maps (paper: 10)
+  double visibility_radius = 0;             // ours: r_vis; 0: R_0 ("a 4-pixel width", Section 4.3)
+  ImportanceMapSettings maps;               // ours
 };
 
 // Counters of the whole run so far (doubles for sums, integers for counts).
 struct SppmStats {
   int64_t iterations = 0;
-  uint64_t photon_paths = 0;      // N_paths: every emitted path, those that hit nothing included
-  uint64_t visible_paths = 0;     // paths with a photon counted at some hit point
+  uint64_t photon_paths = 0;      // N_paths: every recorded path, those that hit nothing included
+  uint64_t visible_paths = 0;     // recorded paths with a photon counted at some hit point (current radii)
+  uint64_t uniform_pass_paths = 0, uniform_pass_visible = 0;  // the same, over UPS passes only
+  uint64_t chain_paths = 0, chain_visible = 0;                // the same, over chain passes only
+  uint64_t chain_candidates = 0, chain_candidates_visible = 0;  // traced candidates; visible under r_vis
+  double map_seconds = 0;         // building the paper's maps
   uint64_t photons_deposited = 0; // deposits on diffuse surfaces
   uint64_t photons_counted = 0;   // (deposit, hit point) pairs within the radius
   uint64_t eye_rays = 0, photon_rays = 0;
   uint64_t hit_points = 0;        // summed over iterations
   double eye_seconds = 0, tree_seconds = 0, photon_seconds = 0, update_seconds = 0;
-  double visible_share() const { return photon_paths ? double(visible_paths) / double(photon_paths) : 0.0; }
+  double visible_share() const { return share(visible_paths, photon_paths); }
+  static double share(uint64_t part, uint64_t all) { return all ? double(part) / double(all) : 0.0; }
+  std::vector<ChainPassRecord> chain_passes;
 };
 
 class SppmRenderer {
@@ -58,17 +77,33 @@ class SppmRenderer {
   const SppmStats& stats() const { return stats_; }
   const std::vector<SppmPixelStats>& pixel_stats() const { return pixels_; }
   const EyePass& last_eye_pass() const { return eye_; }
+  double visibility_radius() const { return r_vis_; }
+  // The paper's maps, once built (ours, after the UPS passes); else null.
+  const ImportanceMaps* maps() const { return maps_.get(); }
+  // Photons counted per pixel over the whole run (the paper's Fig. 3 (c)).
+  const std::vector<double>& photons_per_pixel() const { return photons_per_pixel_; }
+  // Warnings for the user (e.g. a flat scale map), in the order they arose.
+  const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
   void fix_initial_radius();
   void build_tree();
   void uniform_photon_pass();
-  void update_statistics();
+  void chain_photon_pass();
+  void build_maps();
+  void update_statistics(bool chain_pass);
 
   const RenderContext& ctx_;
   SppmSettings settings_;
   double R0_ = 0, R_floor_ = 0;
+  Real r_vis_ = 0;
   std::vector<SppmPixelStats> pixels_;
+  std::vector<Rgb> chain_tau_;  // tau of the chain passes, Eq. (4) with the same radii
+  std::vector<Real> radii_;     // this iteration's gather radii, per hit point
+  std::vector<double> photons_per_pixel_;
+  std::unique_ptr<MetropolisShooter> shooter_;
+  std::unique_ptr<ImportanceMaps> maps_;
+  std::vector<std::string> warnings_;
   std::vector<Rgb> emission_sum_;
   EyePass eye_;
   HitPointKdTree tree_;

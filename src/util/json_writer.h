@@ -26,6 +26,17 @@ class JsonObject {
   JsonObject& add(const std::string& key, bool v) { items_.emplace_back(key, v ? "true" : "false"); return *this; }
   JsonObject& add(const std::string& key, const std::string& v) { items_.emplace_back(key, quote(v)); return *this; }
   JsonObject& add(const std::string& key, const char* v) { return add(key, std::string(v)); }
+  JsonObject& add(const std::string& key, const std::vector<double>& v) {
+    std::string out = "[";
+    char buf[64];
+    for (size_t i = 0; i < v.size(); ++i) {
+      if (std::isfinite(v[i])) std::snprintf(buf, sizeof buf, "%.17g", v[i]);
+      else std::snprintf(buf, sizeof buf, "null");
+      out += (i ? ", " : "") + std::string(buf);
+    }
+    items_.emplace_back(key, out + "]");
+    return *this;
+  }
   JsonObject& add(const std::string& key, const JsonObject& v) { items_.emplace_back(key, v.str(indent_ + 2)); return *this; }
 
   std::string str(int indent = 0) const {

@@ -1,0 +1,93 @@
+// Photon shooting by adaptive Metropolis with replica exchange (Section 4),
+// for RAPT and for the paper's method: the photon pass that replaces UPS's
+// "fresh uniform path, weight 1".
+//
+// Each path slot of a pass is one chain step (metropolis/
+// replica_exchange_chain.h); the state after the step is recorded once,
+// a refused proposal recording the previous state again:
+//   RAPT: target V(p), visibility under the hit points' current gather
+//         radii; recorded with weight 1, the photon image scaled by
+//         (visible uniform paths / all uniform paths), a running count.
+//   ours: target M(p) U(p), U under the fixed visibility radius r_vis;
+//         recorded with weight 1 / M(p), the photon image scaled by f,
+//         Eq. (11), from the uniform companion paths (F = M U / f, Eq. (5)).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "metropolis/normalization.h"
+#include "metropolis/replica_exchange_chain.h"
+#include "render/render_context.h"
+#include "sppm/photon_gather.h"
+#include "sppm/photon_path.h"
+
+namespace ps {
+
+enum class PhotonShooting { ups, rapt, ours };
+
+struct MetropolisSettings {
+  ExchangeRule exchange = ExchangeRule::paper;          // as published (equations.md: biased for F = M U)
+  NormalizationMode normalization = NormalizationMode::frozen;  // f frozen after 10 iterations (paper)
+  int normalization_iterations = kNormalizationIterations;
+  int initial_candidates = 1;      // 1: the first visible uniform path (paper); K > 1: resampled by F among K
+  uint64_t max_initial_tries = 0;  // uniform paths tried for a first state; 0: 100 x photons per pass
+};
+
+// One pass's chain figures (the --stats per-pass rows).
+struct ChainPassRecord {
+  int64_t iteration = 0;
+  uint64_t steps = 0;
+  uint64_t recorded_visible = 0;     // recorded states counted at some hit point within its current radius
+  uint64_t candidates = 0;           // traced candidate paths (uniform and mutated)
+  uint64_t candidates_visible = 0;   // of those, visible under r_vis
+  uint64_t exchanges = 0, mutations = 0, mutations_accepted = 0;
+  double mutation_size = 0;          // d at the end of the pass
+  double image_scale = 0;            // f (ours) or visible/all uniform (RAPT) at the end of the pass
+};
+
+class MetropolisShooter {
+ public:
+  MetropolisShooter(const RenderContext& ctx, PhotonShooting method, const MetropolisSettings& settings, int max_depth,
+                    uint64_t seed);
+
+  // The paper's method: m per pixel (Eq. (10)), set once the maps exist.
+  void set_scalar_importance(std::vector<double> m_of_pixel) { m_of_pixel_ = std::move(m_of_pixel); }
+
+  // Runs `steps` chain steps against this pass's hit points and records the
+  // states into *sums. r_vis must be >= every hit point's gather radius
+  // (radii) or photons could count through paths the target calls
+  // invisible; that is checked (std::logic_error). Throws RunError naming
+  // the scene when no first state is found.
+  ChainPassRecord run_pass(int64_t iteration, int64_t steps, const std::vector<HitPoint>& hit_points,
+                           const std::vector<Real>& radii, const HitPointKdTree& tree, Real r_vis, PhotonSums* sums);
+
+  // What the recorded flux is multiplied by at display time; 0 until known.
+  double image_scale() const;
+
+  const ChainCounters& counters() const { return chain_.counters(); }
+  const NormalizationEstimate& normalization() const { return normalization_; }
+
+ private:
+  struct ChainPath {
+    std::vector<Real> u;
+    double F = 0;
+    PhotonPath path;
+  };
+  struct PassView;  // the hit points and tree a pass evaluates against
+
+  void evaluate(ChainPath& p, const PassView& view, bool trace);
+
+  const RenderContext& ctx_;
+  PhotonShooting method_;
+  MetropolisSettings settings_;
+  int max_depth_;
+  Rng rng_;
+  ReplicaExchangeChain<ChainPath> chain_;
+  NormalizationEstimate normalization_;
+  uint64_t uniform_paths_ = 0, uniform_visible_ = 0;  // RAPT's running ratio
+  std::vector<double> m_of_pixel_;
+  ChainPassRecord record_;
+};
+
+}  // namespace ps
