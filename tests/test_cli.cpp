@@ -150,5 +150,37 @@ TEST(Cli, UpsRefusesAnEndlessRunAndAReferenceOfAnotherSize) {
   EXPECT_NE(size.output.find("ref.exr"), std::string::npos) << size.output;
 }
 
+// The Markov-chain methods from the command line: the paper's maps and the
+// photon distribution in the dumps, the chain's figures in the statistics,
+// and their parameters checked.
+TEST(Cli, OursDumpsItsMapsAndReportsTheChain) {
+  std::string dir = scratch_dir("ours-files");
+  std::string scene = source_path("scenes/cornell.gltf");
+  CliResult r = run_cli("render " + scene + " --method ours --preprocess-passes 2 --iterations 4 --photons 2000" +
+                        " --width 16 --height 16 --quiet --stats " + dir + "/s.json --dump " + dir + "/dump --out " + dir + "/o.exr");
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* f : {"visual_raw", "visual", "density_raw", "density", "scale", "scalar", "photon_distribution"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir + "/dump/" + f + ".exr")) << f;
+    EXPECT_TRUE(std::filesystem::exists(dir + "/dump/" + f + ".png")) << f;
+  }
+  std::string stats = read_file_bytes(dir + "/s.json");
+  for (const char* key : {"\"acceptance_rate\"", "\"mutation_size\"", "\"exchanges\"", "\"image_scale\"",
+                          "\"chain_recorded_visible_share\"", "\"chain_candidates_visible_share_rvis\"", "\"chain_passes\"",
+                          "\"map_seconds\""})
+    EXPECT_NE(stats.find(key), std::string::npos) << key;
+}
+
+TEST(Cli, ChainParametersAreChecked) {
+  std::string dir = scratch_dir("chain-args");
+  std::string base = "render " + source_path("scenes/cornell.gltf") + " --width 8 --height 8 --iterations 1 --quiet --out " + dir + "/x.exr";
+  for (const std::string& bad : {std::string(" --method rapt --exchange sometimes"), std::string(" --method ours --normalization later"),
+                                 std::string(" --method ours --median-window 4"), std::string(" --method ours --rho-mid mode"),
+                                 std::string(" --method ours --delta 1.5"), std::string(" --method ours --visibility-radius 1e-9")}) {
+    CliResult r = run_cli(base + bad);
+    EXPECT_EQ(r.status, 2) << bad << "\n" << r.output;
+    EXPECT_EQ(count_lines(r.output), 1) << bad << "\n" << r.output;
+  }
+}
+
 }  // namespace
 }  // namespace ps

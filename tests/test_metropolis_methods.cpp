@@ -143,7 +143,7 @@ TEST(MetropolisMethods, VisibilityRadiusBelowInitialRadiusIsRefused) {
   s.initial_radius = 0.02;
   s.visibility_radius = 0.01;
   SppmRenderer r(cornell().ctx, s);
-  EXPECT_THROW(r.run_iteration(), std::invalid_argument);
+  EXPECT_THROW(r.run_iteration(), InputError);
 }
 
 TEST(MetropolisMethods, ChainPassRefusesGatherRadiiBeyondTheVisibilityRadius) {

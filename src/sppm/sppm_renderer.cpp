@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "math/rng.h"
+#include "util/error.h"
 #include "util/timer.h"
 
 namespace ps {
@@ -54,6 +55,7 @@ void SppmRenderer::run_iteration() {
   if (chain_pass) chain_photon_pass();
   else uniform_photon_pass();
   stats_.photon_seconds += t.seconds();
+  if (chain_pass) stats_.chain_photon_seconds += t.seconds();
 
   // 4. Per-pixel statistics.
   t.reset();
@@ -79,7 +81,8 @@ void SppmRenderer::fix_initial_radius() {
   // hit point will have (both radius rules only shrink).
   r_vis_ = Real(settings_.visibility_radius > 0 ? settings_.visibility_radius : R0_);
   if (r_vis_ < Real(R0_))
-    throw std::invalid_argument("the visibility radius must be >= the initial radius R_0 (Section 4.3)");
+    throw InputError("--visibility-radius " + std::to_string(r_vis_) + " is below the initial radius R_0 = " +
+                     std::to_string(R0_) + "; Section 4.3 needs r_vis >= every gather radius");
 }
 
 void SppmRenderer::build_tree() {

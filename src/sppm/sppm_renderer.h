@@ -52,6 +52,7 @@ struct SppmStats {
   uint64_t chain_paths = 0, chain_visible = 0;                // the same, over chain passes only
   uint64_t chain_candidates = 0, chain_candidates_visible = 0;  // traced candidates; visible under r_vis
   double map_seconds = 0;         // building the paper's maps
+  double chain_photon_seconds = 0;  // the part of photon_seconds spent in chain passes
   uint64_t photons_deposited = 0; // deposits on diffuse surfaces
   uint64_t photons_counted = 0;   // (deposit, hit point) pairs within the radius
   uint64_t eye_rays = 0, photon_rays = 0;

@@ -1,8 +1,10 @@
-// make bench: SPPM with uniform photon shooting at the paper's settings
-// (Section 5, Table 1): seconds per iteration split by phase, photon paths
-// per second, peak memory, and the measured UPS share of visible paths,
-// which tells whether a scene sits in its intended regime.
-//   bench_sppm SCENE.gltf WIDTH HEIGHT PHOTONS [ITERATIONS]
+// make bench: SPPM at the paper's settings (Section 5, Table 1), per photon
+// shooting method: seconds per iteration split by phase, photon paths per
+// second, the map-building time (ours), peak memory, and the visible
+// shares (which tell whether a scene sits in its intended regime).
+//   bench_sppm SCENE.gltf WIDTH HEIGHT PHOTONS ITERATIONS [ups|rapt|ours]
+// For ours, ITERATIONS counts the chain passes; the 10 UPS preprocessing
+// passes run before them.
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -14,15 +16,16 @@
 #include "util/timer.h"
 
 int main(int argc, char** argv) {
-  if (argc < 5) {
-    std::fprintf(stderr, "usage: bench_sppm SCENE.gltf WIDTH HEIGHT PHOTONS [ITERATIONS]\n");
+  if (argc < 6) {
+    std::fprintf(stderr, "usage: bench_sppm SCENE.gltf WIDTH HEIGHT PHOTONS ITERATIONS [ups|rapt|ours]\n");
     return 2;
   }
   try {
     const std::string path = argv[1];
     const int width = std::atoi(argv[2]), height = std::atoi(argv[3]);
     const long long photons = std::atoll(argv[4]);
-    const int iterations = argc > 5 ? std::atoi(argv[5]) : 4;
+    const int iterations = std::atoi(argv[5]);
+    const std::string method = argc > 6 ? argv[6] : "ups";
     ps::Scene scene = ps::read_gltf(path);
     ps::check_renderable(scene, 0);
     ps::Bvh bvh(scene);
@@ -30,18 +33,30 @@ int main(int argc, char** argv) {
     ps::RenderContext ctx{scene, bvh, emitters, scene.cameras[0], width, height};
     ps::SppmSettings settings;
     settings.photons_per_pass = photons;
+    settings.shooting = method == "rapt" ? ps::PhotonShooting::rapt
+                        : method == "ours" ? ps::PhotonShooting::ours
+                                           : ps::PhotonShooting::ups;
+    const int total = iterations + (settings.shooting == ps::PhotonShooting::ours ? settings.preprocess_passes : 0);
     ps::SppmRenderer renderer(ctx, settings);
     ps::Timer timer;
-    for (int i = 0; i < iterations; ++i) renderer.run_iteration();
+    for (int i = 0; i < total; ++i) renderer.run_iteration();
     double seconds = timer.seconds();
     const ps::SppmStats& s = renderer.stats();
     const double n = double(s.iterations);
+    const double chain_passes = double(s.chain_passes.size()), uniform_passes = n - chain_passes;
+    const double uniform_photon_s = s.photon_seconds - s.chain_photon_seconds;
     std::printf(
-        "scene=%s size=%dx%d photons_per_pass=%lld iterations=%d s_per_iteration=%.3f eye_s=%.3f kdtree_s=%.3f "
-        "photon_s=%.3f update_s=%.3f photon_paths_per_s=%.0f peak_mib=%.1f ups_visible_share=%.4f R0=%.5g\n",
-        path.c_str(), width, height, photons, iterations, seconds / n, s.eye_seconds / n, s.tree_seconds / n,
-        s.photon_seconds / n, s.update_seconds / n, double(s.photon_paths) / s.photon_seconds, ps::peak_memory_mib(),
-        s.visible_share(), renderer.initial_radius());
+        "scene=%s method=%s size=%dx%d photons_per_pass=%lld iterations=%lld s_per_iteration=%.3f eye_s=%.3f "
+        "kdtree_s=%.3f ups_pass_photon_s=%.3f chain_pass_photon_s=%.3f map_s=%.3f photon_paths_per_s=%.0f "
+        "peak_mib=%.1f ups_visible_share=%.4f chain_recorded_visible_share=%.4f chain_candidates_visible_share_rvis=%.4f "
+        "R0=%.5g\n",
+        path.c_str(), method.c_str(), width, height, photons, (long long)s.iterations, seconds / n, s.eye_seconds / n,
+        s.tree_seconds / n, uniform_passes > 0 ? uniform_photon_s / uniform_passes : 0.0,
+        chain_passes > 0 ? s.chain_photon_seconds / chain_passes : 0.0, s.map_seconds,
+        double(s.photon_paths) / s.photon_seconds, ps::peak_memory_mib(),
+        ps::SppmStats::share(s.uniform_pass_visible, s.uniform_pass_paths),
+        ps::SppmStats::share(s.chain_visible, s.chain_paths),
+        ps::SppmStats::share(s.chain_candidates_visible, s.chain_candidates), renderer.initial_radius());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_sppm: %s\n", e.what());
