@@ -5,11 +5,8 @@
 
 #include <cmath>
 
-#include "cli_runner.h"
-#include "image/exr_io.h"
+#include "cornell_fixture.h"
 #include "image/metrics.h"
-#include "render/pt/path_tracer.h"
-#include "scene/gltf_reader.h"
 #include "scene_builders.h"
 #include "sppm/sppm_renderer.h"
 #include "util/error.h"
@@ -17,36 +14,9 @@
 namespace ps {
 namespace {
 
-constexpr int kSize = 32;
-
-struct Cornell {
-  Scene scene = read_gltf(testing::source_path("scenes/cornell.gltf"));
-  Bvh bvh{scene};
-  EmitterTable emitters = build_emitter_table(scene);
-  RenderContext ctx{scene, bvh, emitters, scene.cameras[0], kSize, kSize};
-};
-
-const Cornell& cornell() {
-  static const Cornell c;
-  return c;
-}
-
-// The same 2048-path reference as tests/test_sppm_cornell.cpp (fixture
-// CornellReference32); rendered here when run alone.
-const Image& reference() {
-  static const Image image = [] {
-    const std::string path = std::string(PHOTONSHOOT_TEST_DATA_DIR) + "/cornell_pt_32.exr";
-    if (std::filesystem::exists(path)) return read_exr(path);
-    PathTracerSettings s;
-    s.spp = 2048;
-    s.max_depth = 16;
-    s.seed = 99;
-    s.quiet = true;
-    PathTracerStats stats;
-    return render_path_traced(cornell().ctx, s, &stats);
-  }();
-  return image;
-}
+constexpr int kSize = testing::kCornellSize;
+using testing::cornell;
+const Image& reference() { return testing::cornell_reference(); }
 
 SppmSettings settings_for(PhotonShooting method, ExchangeRule exchange, uint64_t seed) {
   SppmSettings s;

@@ -6,6 +6,7 @@
 
 #include "render/pt/path_tracer.h"
 #include "scene_builders.h"
+#include "view_factor.h"
 
 namespace ps {
 namespace {
@@ -13,6 +14,7 @@ namespace {
 using testing::add_quad;
 using testing::add_room;
 using testing::diffuse;
+using testing::corner_view_factor;
 using testing::look_at;
 
 struct Rendered {
@@ -51,15 +53,6 @@ TEST(PathTracer, ClosedFurnaceGivesEmissionOverOneMinusAlbedo) {
     EXPECT_NEAR(r.mean.g, 0.5 * k, 0.005 * k) << "rho " << rho;
     EXPECT_NEAR(r.mean.b, 2.0 * k, 0.02 * k) << "rho " << rho;
   }
-}
-
-// View factor from a point to a parallel rectangle of sides a, b with one
-// corner straight above it at height h (Howell's catalogue, C-11 in the
-// differential-to-finite form).
-double corner_view_factor(double a, double b, double h) {
-  double X = a / h, Y = b / h;
-  double sx = std::sqrt(1 + X * X), sy = std::sqrt(1 + Y * Y);
-  return (X / sx * std::atan(Y / sx) + Y / sy * std::atan(X / sy)) / (2 * kPiD);
 }
 
 // A diffuse floor under a square emitter facing down: the floor's radiance

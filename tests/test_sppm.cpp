@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "scene_builders.h"
+#include "view_factor.h"
 #include "sppm/photon_gather.h"
 #include "sppm/sppm_renderer.h"
 
@@ -13,6 +14,7 @@ namespace {
 using testing::add_quad;
 using testing::diffuse;
 using testing::look_at;
+using testing::rectangle_view_factor;
 
 // Photons count at a hit point only from its eye side, and then add
 // beta * (rho / pi) * phi_p * (1/F): Eq. (5) by hand.
@@ -32,19 +34,6 @@ TEST(PhotonGather, CountsPhotonsFromTheFrontOnlyWithEq5Weight) {
   EXPECT_DOUBLE_EQ(sums.M[0], 1.0);
   EXPECT_DOUBLE_EQ(sums.phi[0].r, 2.0 * 0.5 / kPiD * 10.0 * 0.25);
   EXPECT_DOUBLE_EQ(sums.phi[0].b, 0.5 * 0.5 / kPiD * 10.0 * 0.25);
-}
-
-// Signed view factor from a point to a parallel rectangle with one corner
-// straight above it (Howell C-11), odd in a and b so rectangles anywhere
-// follow by inclusion-exclusion.
-double corner_view_factor(double a, double b, double h) {
-  double X = a / h, Y = b / h;
-  double sx = std::sqrt(1 + X * X), sy = std::sqrt(1 + Y * Y);
-  return (X / sx * std::atan(Y / sx) + Y / sy * std::atan(X / sy)) / (2 * kPiD);
-}
-double rectangle_view_factor(double x, double z, double x0, double x1, double z0, double z1, double h) {
-  return corner_view_factor(x1 - x, z1 - z, h) - corner_view_factor(x0 - x, z1 - z, h) -
-         corner_view_factor(x1 - x, z0 - z, h) + corner_view_factor(x0 - x, z0 - z, h);
 }
 
 struct LitPlane {

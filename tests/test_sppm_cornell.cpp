@@ -6,47 +6,16 @@
 
 #include <cmath>
 
-#include "cli_runner.h"
-#include "image/exr_io.h"
+#include "cornell_fixture.h"
 #include "image/metrics.h"
-#include "render/pt/path_tracer.h"
-#include "scene/gltf_reader.h"
 #include "sppm/sppm_renderer.h"
 
 namespace ps {
 namespace {
 
-constexpr int kSize = 32;
-
-struct Cornell {
-  Scene scene = read_gltf(testing::source_path("scenes/cornell.gltf"));
-  Bvh bvh{scene};
-  EmitterTable emitters = build_emitter_table(scene);
-  RenderContext ctx{scene, bvh, emitters, scene.cameras[0], kSize, kSize};
-};
-
-const Cornell& cornell() {
-  static const Cornell c;
-  return c;
-}
-
-// The path-traced reference (2048 paths per pixel, seed 99), rendered once
-// per ctest run by the fixture CornellReference32 (CMakeLists.txt) with the
-// same settings as here; run alone, the test renders it itself.
-const Image& reference() {
-  static const Image image = [] {
-    const std::string path = std::string(PHOTONSHOOT_TEST_DATA_DIR) + "/cornell_pt_32.exr";
-    if (std::filesystem::exists(path)) return read_exr(path);
-    PathTracerSettings s;
-    s.spp = 2048;
-    s.max_depth = 16;
-    s.seed = 99;
-    s.quiet = true;
-    PathTracerStats stats;
-    return render_path_traced(cornell().ctx, s, &stats);
-  }();
-  return image;
-}
+constexpr int kSize = testing::kCornellSize;
+using testing::cornell;
+const Image& reference() { return testing::cornell_reference(); }
 
 Image ups(int iterations, uint64_t seed) {
   SppmSettings s;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "geometry/triangle_intersect.h"
 #include "math/sampling.h"
 
 namespace ps {
@@ -48,18 +49,11 @@ EmitterPoint sample_emitter_point(const Scene& scene, const EmitterTable& table,
   e.entry = table.pick(u_pick);
   int32_t t = table.triangle[e.entry];
   const Triangle& tri = scene.triangles[size_t(t)];
-  Real b0, b1;
-  sample_uniform_triangle(u1, u2, &b0, &b1);
-  Real b2 = 1 - b0 - b1;
-  e.hit.triangle = t;
-  e.hit.t = 0;
-  e.hit.b0 = b0;
-  e.hit.b1 = b1;
-  e.hit.b2 = b2;
-  e.hit.p = tri.p[0] * b0 + tri.p[1] * b1 + tri.p[2] * b2;
-  // Error bound of the barycentric interpolation (pbrt 3.9.4), as for ray hits.
-  e.hit.p_error = (abs(tri.p[0] * b0) + abs(tri.p[1] * b1) + abs(tri.p[2] * b2)) * gamma(7);
-  e.hit.ng = normalize(triangle_normal(tri));
+  TriangleHit at;
+  sample_uniform_triangle(u1, u2, &at.b0, &at.b1);
+  at.b2 = 1 - at.b0 - at.b1;
+  at.t = 0;
+  fill_hit(tri, t, at, &e.hit);  // position, error bound and normal as for ray hits
   e.pdf_area = table.pdf[e.entry] / table.area[e.entry];
   return e;
 }
