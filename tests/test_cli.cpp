@@ -3,10 +3,16 @@
 // the written EXR, and the compare command's output.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
+#include <fstream>
 
 #include "cli_runner.h"
+#include "geometry/bvh.h"
 #include "image/exr_io.h"
+#include "io/rays_hits.h"
+#include "math/rng.h"
+#include "scene/gltf_reader.h"
 
 namespace ps {
 namespace {
@@ -180,6 +186,43 @@ TEST(Cli, ChainParametersAreChecked) {
     EXPECT_EQ(r.status, 2) << bad << "\n" << r.output;
     EXPECT_EQ(count_lines(r.output), 1) << bad << "\n" << r.output;
   }
+}
+
+// trace-rays writes exactly the hits of conventions/rays-hits.md: checked
+// against the brute-force tracer, ray by ray.
+TEST(Cli, TraceRaysMatchesBruteForceAndRefusesABrokenRaysFile) {
+  std::string dir = scratch_dir("trace-rays");
+  std::string scene_path = source_path("scenes/cornell.gltf");
+  Scene scene = read_gltf(scene_path);
+  Rng rng(17);
+  std::vector<Ray> rays;
+  for (int i = 0; i < 2000; ++i) {
+    Ray r;
+    r.o = Vec3(0.556f * rng.uniform(), 0.5488f * rng.uniform(), -0.5f + 1.06f * rng.uniform());
+    r.d = normalize(Vec3(rng.uniform() - 0.5f, rng.uniform() - 0.5f, rng.uniform() - 0.5f));
+    if (i % 7 == 0) r.tmax = 0.1f;
+    rays.push_back(r);
+  }
+  write_rays(dir + "/in.rays", rays);
+  CliResult r = run_cli("trace-rays " + scene_path + " " + dir + "/in.rays " + dir + "/out.hits");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("rays: 2000\n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("mrays_per_second: "), std::string::npos) << r.output;
+  std::vector<HitRecord> hits = read_hits(dir + "/out.hits");
+  ASSERT_EQ(hits.size(), rays.size());
+  int mismatches = 0, found = 0;
+  for (size_t i = 0; i < rays.size(); ++i) {
+    Hit h;
+    bool hit = intersect_brute_force(scene, rays[i], &h);
+    found += hit;
+    mismatches += hit ? (hits[i].triangle != h.triangle || hits[i].t != h.t) : (hits[i].triangle != -1 || !std::isinf(hits[i].t));
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(found, 500);
+  { std::ofstream(dir + "/bad.rays", std::ios::binary) << std::string(33, '\0'); }
+  CliResult bad = run_cli("trace-rays " + scene_path + " " + dir + "/bad.rays " + dir + "/bad.hits");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.output.find("bad.rays: size 33 is not a multiple of 32"), std::string::npos) << bad.output;
 }
 
 }  // namespace

@@ -114,6 +114,34 @@ TEST(PhotonPath, RouletteKeepsExpectedFluxPerBounce) {
   }
 }
 
+// A double-sided emitter radiates from both faces: u[3] picks the side
+// (half the paths each way) and the flux carries both sides' power,
+// L_e * pi * A * 2 / p_l.
+TEST(PhotonPath, DoubleSidedEmitterSendsHalfThePathsEachWayWithBothSidesFlux) {
+  World w;
+  uint32_t wall = testing::add_material(w.scene, diffuse(0.5));
+  Material lamp = diffuse(0.0, Rgb(2.0));
+  lamp.double_sided = true;
+  uint32_t l = testing::add_material(w.scene, lamp);
+  add_room(w.scene, Vec3(-1, 0, -1), Vec3(1, 2, 1), wall);
+  add_quad(w.scene, Vec3(-0.25f, 1, -0.25f), Vec3(0.25f, 1, -0.25f), Vec3(0.25f, 1, 0.25f), Vec3(-0.25f, 1, 0.25f), l);
+  w.bvh = new Bvh(w.scene);
+  w.emitters = build_emitter_table(w.scene);
+  RenderContext ctx = w.context(4, 4);
+  Rng rng(21);
+  int up = 0, n = 4000;
+  std::vector<Real> u(size_t(photon_path_dimension(2)));
+  PhotonPath path;
+  for (int i = 0; i < n; ++i) {
+    for (Real& v : u) v = rng.uniform();
+    trace_photon_path(ctx, u.data(), 2, &path);
+    ASSERT_FALSE(path.deposits.empty());
+    up += path.deposits[0].p.y > 1;
+    EXPECT_NEAR(path.deposits[0].flux.r, 2.0 * kPiD * 0.25 * 2, 1e-9);
+  }
+  EXPECT_NEAR(double(up) / n, 0.5, 0.03);
+}
+
 TEST(EyePass, HitPointsSitOnDiffuseSurfacesAndMirrorWeighsThem) {
   Scene scene;
   Material mirror;
