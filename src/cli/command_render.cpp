@@ -64,38 +64,89 @@ MethodResult render_pt(const RenderContext& ctx, const Args& args) {
   return r;
 }
 
-MethodResult render_sppm(const RenderContext& ctx, const Args& args, const std::string& scene_path) {
+// Every SPPM parameter from the command line, checked.
+SppmSettings sppm_settings_from(const Args& args) {
   SppmSettings sppm;
   sppm.photons_per_pass = args.integer("--photons", 1, 1LL << 32);
   sppm.alpha = args.real("--alpha", 1e-6, 1.0);
   sppm.max_depth = int(args.integer("--max-depth", 1, 1024));
   sppm.seed = uint64_t(args.integer("--seed", 0, (1LL << 62)));
   sppm.initial_radius = args.real("--radius", 0, 1e30);
-  std::string rule = args.text("--radius-rule");
-  if (rule != "kz" && rule != "ppm") throw InputError("--radius-rule: unknown rule '" + rule + "' (kz, ppm)");
-  sppm.radius_rule = rule == "kz" ? RadiusRule::kz : RadiusRule::ppm;
+  sppm.radius_rule = args.choice("--radius-rule", {"kz", "ppm"}) == "kz" ? RadiusRule::kz : RadiusRule::ppm;
   const std::string method = args.text("--method");
   sppm.shooting = method == "ups" ? PhotonShooting::ups : method == "rapt" ? PhotonShooting::rapt : PhotonShooting::ours;
-  std::string exchange = args.text("--exchange");
-  if (exchange != "paper" && exchange != "mh") throw InputError("--exchange: unknown rule '" + exchange + "' (paper, mh)");
-  sppm.metropolis.exchange = exchange == "paper" ? ExchangeRule::paper : ExchangeRule::mh;
-  std::string normalization = args.text("--normalization");
-  if (normalization != "frozen" && normalization != "running")
-    throw InputError("--normalization: unknown mode '" + normalization + "' (frozen, running)");
-  sppm.metropolis.normalization = normalization == "frozen" ? NormalizationMode::frozen : NormalizationMode::running;
+  sppm.metropolis.exchange = args.choice("--exchange", {"paper", "mh"}) == "paper" ? ExchangeRule::paper : ExchangeRule::mh;
+  sppm.metropolis.normalization = args.choice("--normalization", {"frozen", "running"}) == "frozen"
+                                      ? NormalizationMode::frozen
+                                      : NormalizationMode::running;
   sppm.metropolis.initial_candidates = int(args.integer("--initial-state", 1, 1 << 20));
   sppm.preprocess_passes = int(args.integer("--preprocess-passes", 0, 1 << 20));
   sppm.visibility_radius = args.real("--visibility-radius", 0, 1e30);
   sppm.maps.delta = args.real("--delta", 1e-9, 1.0);
   sppm.maps.k = args.real("--k", 0, 1e6);
   sppm.maps.median_window = int(args.integer("--median-window", 1, 99));
-  if (sppm.maps.median_window % 2 == 0) throw InputError("--median-window: " + std::to_string(sppm.maps.median_window) + " is even; the window needs a centre pixel");
-  std::string rho_mid = args.text("--rho-mid");
-  if (rho_mid == "mean") sppm.maps.rho_mid = RhoMid::mean;
-  else if (rho_mid == "median") sppm.maps.rho_mid = RhoMid::median;
-  else if (rho_mid == "midrange") sppm.maps.rho_mid = RhoMid::mid_range;
-  else throw InputError("--rho-mid: unknown reading '" + rho_mid + "' (mean, median, midrange)");
+  if (sppm.maps.median_window % 2 == 0)
+    throw InputError("--median-window: " + std::to_string(sppm.maps.median_window) + " is even; the window needs a centre pixel");
+  const std::string rho_mid = args.choice("--rho-mid", {"mean", "median", "midrange"});
+  sppm.maps.rho_mid = rho_mid == "mean" ? RhoMid::mean : rho_mid == "median" ? RhoMid::median : RhoMid::mid_range;
+  return sppm;
+}
 
+// The run's SPPM counters for --stats (notes/formats.md): totals, both
+// visible shares, and for the chain methods their figures per pass.
+JsonObject sppm_counters(const SppmRenderer& renderer) {
+  const SppmStats& s = renderer.stats();
+  JsonObject c;
+  c.add("iterations", s.iterations)
+      .add("initial_radius", renderer.initial_radius())
+      .add("photon_paths", s.photon_paths)
+      .add("visible_paths", s.visible_paths)
+      .add("visible_share", s.visible_share())
+      .add("photons_deposited", s.photons_deposited)
+      .add("photons_counted", s.photons_counted)
+      .add("hit_points", s.hit_points)
+      .add("eye_rays", s.eye_rays)
+      .add("photon_rays", s.photon_rays)
+      .add("uniform_pass_paths", s.uniform_pass_paths)
+      .add("uniform_pass_visible_share", SppmStats::share(s.uniform_pass_visible, s.uniform_pass_paths))
+      .add("chain_paths", s.chain_paths)
+      .add("chain_recorded_visible_share", SppmStats::share(s.chain_visible, s.chain_paths))
+      .add("chain_candidates", s.chain_candidates)
+      .add("chain_candidates_visible_share_rvis", SppmStats::share(s.chain_candidates_visible, s.chain_candidates))
+      .add("visibility_radius", double(renderer.visibility_radius()));
+  if (!s.chain_passes.empty()) {
+    // Per pass (the chain passes): acceptance, mutation size d, exchanges,
+    // the image scale (f or visible/all) and both visible shares.
+    std::vector<double> iteration, acceptance, d, exchanges, scale, recorded_share, candidate_share;
+    uint64_t mutations = 0, accepted = 0, exchanged = 0;
+    for (const ChainPassRecord& p : s.chain_passes) {
+      iteration.push_back(double(p.iteration));
+      acceptance.push_back(SppmStats::share(p.mutations_accepted, p.mutations));
+      d.push_back(p.mutation_size);
+      exchanges.push_back(double(p.exchanges));
+      scale.push_back(p.image_scale);
+      recorded_share.push_back(SppmStats::share(p.recorded_visible, p.steps));
+      candidate_share.push_back(SppmStats::share(p.candidates_visible, p.candidates));
+      mutations += p.mutations;
+      accepted += p.mutations_accepted;
+      exchanged += p.exchanges;
+    }
+    c.add("acceptance_rate", SppmStats::share(accepted, mutations))
+        .add("mutations", mutations)
+        .add("exchanges", exchanged)
+        .add("mutation_size", s.chain_passes.back().mutation_size)
+        .add("image_scale", s.chain_passes.back().image_scale);
+    JsonObject passes;
+    passes.add("iteration", iteration).add("acceptance_rate", acceptance).add("mutation_size", d)
+        .add("exchanges", exchanges).add("image_scale", scale).add("recorded_visible_share", recorded_share)
+        .add("candidates_visible_share_rvis", candidate_share);
+    c.add("chain_passes", passes);
+  }
+  return c;
+}
+
+MethodResult render_sppm(const RenderContext& ctx, const Args& args, const std::string& scene_path) {
+  const SppmSettings sppm = sppm_settings_from(args);
   ProgressiveRunSettings run;
   run.iterations = args.integer("--iterations", 0, 1LL << 40);
   run.seconds = args.real("--seconds", 0, 1e9);
@@ -130,51 +181,7 @@ MethodResult render_sppm(const RenderContext& ctx, const Args& args, const std::
   const SppmStats& s = renderer.stats();
   MethodResult r;
   r.image = renderer.image();
-  r.counters.add("iterations", s.iterations)
-      .add("initial_radius", renderer.initial_radius())
-      .add("photon_paths", s.photon_paths)
-      .add("visible_paths", s.visible_paths)
-      .add("visible_share", s.visible_share())
-      .add("photons_deposited", s.photons_deposited)
-      .add("photons_counted", s.photons_counted)
-      .add("hit_points", s.hit_points)
-      .add("eye_rays", s.eye_rays)
-      .add("photon_rays", s.photon_rays)
-      .add("uniform_pass_paths", s.uniform_pass_paths)
-      .add("uniform_pass_visible_share", SppmStats::share(s.uniform_pass_visible, s.uniform_pass_paths))
-      .add("chain_paths", s.chain_paths)
-      .add("chain_recorded_visible_share", SppmStats::share(s.chain_visible, s.chain_paths))
-      .add("chain_candidates", s.chain_candidates)
-      .add("chain_candidates_visible_share_rvis", SppmStats::share(s.chain_candidates_visible, s.chain_candidates))
-      .add("visibility_radius", double(renderer.visibility_radius()));
-  if (!s.chain_passes.empty()) {
-    // Per pass (the chain passes): acceptance, mutation size d, exchanges,
-    // the image scale (f or visible/all) and both visible shares.
-    std::vector<double> iteration, acceptance, d, exchanges, scale, recorded_share, candidate_share;
-    uint64_t mutations = 0, accepted = 0, exchanged = 0;
-    for (const ChainPassRecord& p : s.chain_passes) {
-      iteration.push_back(double(p.iteration));
-      acceptance.push_back(SppmStats::share(p.mutations_accepted, p.mutations));
-      d.push_back(p.mutation_size);
-      exchanges.push_back(double(p.exchanges));
-      scale.push_back(p.image_scale);
-      recorded_share.push_back(SppmStats::share(p.recorded_visible, p.steps));
-      candidate_share.push_back(SppmStats::share(p.candidates_visible, p.candidates));
-      mutations += p.mutations;
-      accepted += p.mutations_accepted;
-      exchanged += p.exchanges;
-    }
-    r.counters.add("acceptance_rate", SppmStats::share(accepted, mutations))
-        .add("mutations", mutations)
-        .add("exchanges", exchanged)
-        .add("mutation_size", s.chain_passes.back().mutation_size)
-        .add("image_scale", s.chain_passes.back().image_scale);
-    JsonObject passes;
-    passes.add("iteration", iteration).add("acceptance_rate", acceptance).add("mutation_size", d)
-        .add("exchanges", exchanges).add("image_scale", scale).add("recorded_visible_share", recorded_share)
-        .add("candidates_visible_share_rvis", candidate_share);
-    r.counters.add("chain_passes", passes);
-  }
+  r.counters = sppm_counters(renderer);
   r.timings.add("eye_pass_seconds", s.eye_seconds)
       .add("kdtree_seconds", s.tree_seconds)
       .add("photon_pass_seconds", s.photon_seconds)
@@ -189,10 +196,8 @@ MethodResult render_sppm(const RenderContext& ctx, const Args& args, const std::
 
 int run_render(const Args& args) {
   const std::string& scene_path = args.positional[0];
-  const std::string method = args.text("--method");
+  const std::string method = args.choice("--method", {"pt", "ups", "rapt", "ours", "eyelight"});
   const bool sppm = method == "ups" || method == "rapt" || method == "ours";
-  if (method != "pt" && method != "eyelight" && !sppm)
-    throw InputError("--method: unknown method '" + method + "' (pt, ups, rapt, ours, eyelight)");
   const int width = int(args.integer("--width", 1, 16384));
   const int height = int(args.integer("--height", 1, 16384));
   const int camera_index = int(args.integer("--camera", 0, 1 << 20));

@@ -109,6 +109,15 @@ double Args::real(const std::string& name, double lo, double hi) const {
   return v;
 }
 
+std::string Args::choice(const std::string& name, const std::vector<std::string>& choices) const {
+  std::string v = text(name), list;
+  for (const std::string& c : choices) {
+    if (v == c) return v;
+    list += (list.empty() ? "" : ", ") + c;
+  }
+  throw InputError(name + ": unknown value '" + v + "' (" + list + ")");
+}
+
 Args parse_args(const std::string& command, const std::vector<std::string>& argv, size_t positional_count) {
   Args args;
   args.command = command;

@@ -31,6 +31,8 @@ struct Args {
   std::string text(const std::string& name) const;
   long long integer(const std::string& name, long long lo, long long hi) const;
   double real(const std::string& name, double lo, double hi) const;
+  // The value, which must be one of `choices` (InputError listing them otherwise).
+  std::string choice(const std::string& name, const std::vector<std::string>& choices) const;
 };
 
 // Throws InputError for an unknown option, a missing value, or a wrong
