@@ -57,3 +57,24 @@ scenes: build
 
 clean:
 	rm -rf $(BUILD) $(ASAN)
+
+# The paper's experiments (issue #5; tests/experiments/, notes/results.md):
+#   make references         the reference image per scene into scenes/ (hours)
+#   make experiments        the full experiment into notes/results/full/ (about 16 h)
+#   make experiments-quick  the same pipeline, small, into notes/results/quick/ (minutes)
+# Only these targets install the plotting and image tools.
+EXPERIMENT_PACKAGES := gnuplot-nox imagemagick fonts-dejavu-core
+
+.PHONY: experiment-deps references experiments experiments-quick
+
+experiment-deps:
+	@$(MAKE) --no-print-directory deps PACKAGES="$(PACKAGES) $(EXPERIMENT_PACKAGES)"
+
+references: build
+	PHOTONSHOOT=$(BIN) bash tests/experiments/make_references.sh --jobs $(JOBS)
+
+experiments: build experiment-deps
+	PHOTONSHOOT=$(BIN) JOBS=$(JOBS) bash tests/experiments/run_experiments.sh full
+
+experiments-quick: build experiment-deps
+	PHOTONSHOOT=$(BIN) JOBS=$(JOBS) bash tests/experiments/run_experiments.sh quick

@@ -1,0 +1,269 @@
+#!/usr/bin/env bash
+# The tables of one experiment run (run_experiments.sh calls it; it can be
+# rerun alone on finished runs):
+#
+#   tests/experiments/summarize.sh notes/results/<variant>
+#
+# Reads DIR/manifest.tsv and every run's render.convergence.csv, final.csv
+# and stats.json; writes
+#   DIR/errors.csv          every checkpoint of every run: scene,budget_seconds,
+#                           method,seed,iteration,photon_paths,render_seconds,
+#                           rmse,relmse,row (row: checkpoint, or final for the
+#                           image at the budget when it was not a checkpoint)
+#   DIR/shares.csv          every run's counters behind Table 1
+#   DIR/table1.md           Table 1 as measured, both definitions of the
+#                           visible share, the paper's numbers beside
+#   DIR/equal_time.md       RMSE and relMSE at each budget, per method
+#   DIR/time_to_rmse.md     time each method needs to reach given RMSE levels
+#   DIR/plots/data/*.dat    the curves for the gnuplot scripts
+# All numbers over seeds are the mean with the (min - max) spread.
+set -euo pipefail
+dir=${1:?usage: summarize.sh notes/results/<variant>}
+manifest=$dir/manifest.tsv
+[ -f "$manifest" ] || { echo "summarize.sh: $manifest not found (run run_experiments.sh first)" >&2; exit 1; }
+mkdir -p "$dir/plots/data"
+
+json_number() { awk -v k="\"$2\":" '$1 == k && $2 !~ /^"/ { v = $2; sub(/,$/, "", v); print v; found = 1; exit } END { if (!found) print "nan" }' "$1"; }
+
+# errors.csv and shares.csv, one pass over the manifest.
+errors=$dir/errors.csv
+shares=$dir/shares.csv
+echo "scene,budget_seconds,method,seed,iteration,photon_paths,render_seconds,rmse,relmse,row" > "$errors"
+echo "scene,budget_seconds,method,seed,iterations,photon_paths,visible_share,chain_recorded_visible_share,chain_candidates_visible_share_rvis,uniform_pass_visible_share,chain_paths,map_seconds,render_seconds" > "$shares"
+tail -n +2 "$manifest" | while IFS=$'\t' read -r scene budget method seed _w _h _photons _exposure _ref run; do
+  [ -f "$run/final.csv" ] || { echo "summarize.sh: $run has no final.csv (unfinished run); left out" >&2; continue; }
+  key="$scene,$budget,$method,$seed"
+  tail -n +2 "$run/render.convergence.csv" | sed "s/^/$key,/; s/\$/,checkpoint/" >> "$errors"
+  tail -n +2 "$run/final.csv" | sed "s/^/$key,/; s/\$/,final/" >> "$errors"
+  s=$run/stats.json
+  echo "$key,$(json_number "$s" iterations),$(json_number "$s" photon_paths),$(json_number "$s" visible_share),$(json_number "$s" chain_recorded_visible_share),$(json_number "$s" chain_candidates_visible_share_rvis),$(json_number "$s" uniform_pass_visible_share),$(json_number "$s" chain_paths),$(json_number "$s" map_seconds),$(json_number "$s" render_seconds)" >> "$shares"
+done
+
+# Table 1. The paper's values by scene and budget rank (Door: 10 min, then
+# 60 min; one budget for the others), from its Table 1.
+awk -F, '
+function pct(x) { return sprintf("%.1f %%", 100 * x) }
+function cell(k, c,   n) { n = cnt[k]; if (!n) return "-"; return sprintf("%s (%.1f-%.1f)", pct(sum[k, c] / n), 100 * lo[k, c], 100 * hi[k, c]) }
+function add(k, c, v) { sum[k, c] += v; if (!((k, c) in lo) || v < lo[k, c]) lo[k, c] = v; if (!((k, c) in hi) || v > hi[k, c]) hi[k, c] = v }
+BEGIN {
+  split("door darkroom cornell", scene_order, " ")
+  split("ups rapt ours-paper ours-mh", method_order, " ")
+  paper["door", 1, "ups"] = "1.5 %";  paper["door", 1, "rapt"] = "36.4 %"; paper["door", 1, "ours"] = "43.7 %"
+  paper["door", 2, "ups"] = "1.2 %";  paper["door", 2, "rapt"] = "30.5 %"; paper["door", 2, "ours"] = "41.6 %"
+  paper["darkroom", 1, "ups"] = "23.6 %"; paper["darkroom", 1, "rapt"] = "61.9 %"; paper["darkroom", 1, "ours"] = "71.2 %"
+  paper["cornell", 1, "ups"] = "72.1 %";  paper["cornell", 1, "rapt"] = "84.7 %"; paper["cornell", 1, "ours"] = "83.2 %"
+  ptime["door", 1] = "10 min"; ptime["door", 2] = "60 min"; ptime["darkroom", 1] = "60 min"; ptime["cornell", 1] = "30 min"
+}
+NR == 1 { next }
+{
+  k = $1 SUBSEP $2 SUBSEP $3
+  cnt[k]++; iters[k] += $5; paths[k] += $6
+  add(k, "vis", $7); add(k, "chain", $8); add(k, "cand", $9); add(k, "uni", $10)
+  if (!(($1, $2) in seen_budget)) { seen_budget[$1, $2] = 1; nb[$1]++; budgets[$1, nb[$1]] = $2 }
+}
+END {
+  print "# Table 1 as measured"
+  print ""
+  print "Share of visible photon paths, mean over seeds (min-max in %). Two definitions"
+  print "(the paper does not define it for the Markov chain methods; equations.md):"
+  print ""
+  print "- **recorded, all**: recorded paths with a photon counted at some hit point within"
+  print "  its *current* gather radius, over every pass (`visible_share`; the paper'\''s method"
+  print "  includes its UPS preprocessing passes, pooled into its image);"
+  print "- **recorded, chain**: the same over the Markov chain passes only"
+  print "  (`chain_recorded_visible_share`);"
+  print "- **candidates, r_vis**: traced candidate paths (uniform companions and mutations)"
+  print "  visible under the fixed visibility radius r_vis = R_0"
+  print "  (`chain_candidates_visible_share_rvis`). UPS has no chain: its columns are -."
+  print ""
+  print "| scene | budget (paper) | method | iterations | photon paths | recorded, all | recorded, chain | candidates, r_vis | paper |"
+  print "|---|---|---|---|---|---|---|---|---|"
+  for (si = 1; si <= 3; si++) {
+    s = scene_order[si]
+    # budgets in increasing order: rank 1 is the shorter
+    n = nb[s]
+    for (i = 1; i <= n; i++) for (j = i + 1; j <= n; j++) if (budgets[s, j] + 0 < budgets[s, i] + 0) { t = budgets[s, i]; budgets[s, i] = budgets[s, j]; budgets[s, j] = t }
+    for (r = 1; r <= n; r++) {
+      b = budgets[s, r]
+      for (mi = 1; mi <= 4; mi++) {
+        m = method_order[mi]; k = s SUBSEP b SUBSEP m
+        if (!cnt[k]) continue
+        pm = (m ~ /^ours/) ? "ours" : m
+        pv = ((s, r, pm) in paper) ? paper[s, r, pm] : "-"
+        chain = (m == "ups") ? "-" : cell(k, "chain")
+        cand = (m == "ups") ? "-" : cell(k, "cand")
+        printf "| %s | %s s (%s) | %s | %.0f | %.3g | %s | %s | %s | %s |\n", s, b, ((s, r) in ptime) ? ptime[s, r] : "-", m, iters[k] / cnt[k], paths[k] / cnt[k], cell(k, "vis"), chain, cand, pv
+      }
+    }
+  }
+  print ""
+  print "The paper reports one column per method (UPS, RAPT, ours); both of our"
+  print "exchanges are set beside its \"ours\". Seeds per row: the runs in `shares.csv`."
+}' "$shares" > "$dir/table1.md"
+
+# Equal-time errors: each seed's last row (the image at the budget).
+awk -F, '
+NR == 1 { next }
+{
+  run = $1 SUBSEP $2 SUBSEP $3 SUBSEP $4
+  if (!(run in last_it) || $5 + 0 >= last_it[run]) { last_it[run] = $5 + 0; last_rmse[run] = $8; last_rel[run] = $9; last_t[run] = $7 }
+}
+END {
+  split("door darkroom cornell", scene_order, " ")
+  split("ups rapt ours-paper ours-mh", method_order, " ")
+  for (run in last_it) {
+    split(run, p, SUBSEP); k = p[1] SUBSEP p[2] SUBSEP p[3]
+    n[k]++; r = last_rmse[run] + 0; q = last_rel[run] + 0
+    sr[k] += r; sq[k] += q; st[k] += last_t[run]
+    if (!(k in rlo) || r < rlo[k]) rlo[k] = r; if (!(k in rhi) || r > rhi[k]) rhi[k] = r
+    if (!(k in qlo) || q < qlo[k]) qlo[k] = q; if (!(k in qhi) || q > qhi[k]) qhi[k] = q
+    if (!((p[1], p[2]) in bseen)) { bseen[p[1], p[2]] = 1; nb[p[1]]++; bl[p[1], nb[p[1]]] = p[2] }
+  }
+  print "# Equal-time errors"
+  print ""
+  print "The image at each budget against the reference: mean over seeds (min-max);"
+  print "relMSE uses eps = 0.01. \"vs ups\" is the mean RMSE over UPS'\''s mean RMSE."
+  print ""
+  print "| scene | budget (s) | method | seeds | render seconds | RMSE | relMSE | RMSE vs ups |"
+  print "|---|---|---|---|---|---|---|---|"
+  for (si = 1; si <= 3; si++) {
+    s = scene_order[si]
+    for (i = 1; i <= nb[s]; i++) for (j = i + 1; j <= nb[s]; j++) if (bl[s, j] + 0 < bl[s, i] + 0) { t = bl[s, i]; bl[s, i] = bl[s, j]; bl[s, j] = t }
+    for (bi = 1; bi <= nb[s]; bi++) {
+      b = bl[s, bi]; ku = s SUBSEP b SUBSEP "ups"
+      for (mi = 1; mi <= 4; mi++) {
+        m = method_order[mi]; k = s SUBSEP b SUBSEP m
+        if (!n[k]) continue
+        ratio = (n[ku] && sr[ku] > 0) ? sprintf("%.2f", (sr[k] / n[k]) / (sr[ku] / n[ku])) : "-"
+        printf "| %s | %s | %s | %d | %.1f | %.4g (%.4g-%.4g) | %.4g (%.4g-%.4g) | %s |\n", s, b, m, n[k], st[k] / n[k], sr[k] / n[k], rlo[k], rhi[k], sq[k] / n[k], qlo[k], qhi[k], ratio
+      }
+    }
+  }
+}' "$errors" > "$dir/equal_time.md"
+
+# Curves for the plots: per (scene, budget, method), the checkpoints every
+# seed has, as mean seconds, mean/min/max RMSE and relMSE; then the images
+# at the budget (each seed's last row) as one more point.
+rm -f "$dir"/plots/data/*.dat
+awk -F, -v out="$dir/plots/data" '
+NR == 1 { next }
+{
+  k = $1 "_" $2 "_" $3; run = k SUBSEP $4
+  if (!(k in nseed_seen) ) nseed_seen[k] = 0
+  if (!((k, $4) in seed_seen)) { seed_seen[k, $4] = 1; nseed_seen[k]++ }
+  if ($10 == "checkpoint") {
+    c = k SUBSEP $5; n[c]++; t[c] += $7; add(c, $8, $9)
+    if (!((k, $5) in its)) { its[k, $5] = 1; ni[k]++; itl[k, ni[k]] = $5 + 0 }
+  }
+  if (!(run in last) || $5 + 0 >= last[run]) { last[run] = $5 + 0; lt[run] = $7; lr[run] = $8; lq[run] = $9 }
+}
+function add(c, r, q) {
+  sr[c] += r; sq[c] += q
+  if (!(c in rlo) || r + 0 < rlo[c]) rlo[c] = r + 0; if (!(c in rhi) || r + 0 > rhi[c]) rhi[c] = r + 0
+  if (!(c in qlo) || q + 0 < qlo[c]) qlo[c] = q + 0; if (!(c in qhi) || q + 0 > qhi[c]) qhi[c] = q + 0
+}
+END {
+  for (run in last) { split(run, p, SUBSEP); f = p[1] SUBSEP "final"; n[f]++; t[f] += lt[run]; it[f] += last[run]; add(f, lr[run], lq[run]) }
+  for (k in ni) {
+    file = out "/" k ".dat"
+    print "# iteration mean_seconds mean_rmse min_rmse max_rmse mean_relmse min_relmse max_relmse seeds" > file
+    m = ni[k]
+    for (i = 1; i <= m; i++) for (j = i + 1; j <= m; j++) if (itl[k, j] < itl[k, i]) { x = itl[k, i]; itl[k, i] = itl[k, j]; itl[k, j] = x }
+    lastt = 0
+    for (i = 1; i <= m; i++) {
+      c = k SUBSEP itl[k, i]
+      if (n[c] < nseed_seen[k]) continue
+      lastt = t[c] / n[c]
+      printf "%d %.6g %.6g %.6g %.6g %.6g %.6g %.6g %d\n", itl[k, i], lastt, sr[c] / n[c], rlo[c], rhi[c], sq[c] / n[c], qlo[c], qhi[c], n[c] > file
+    }
+    f = k SUBSEP "final"
+    if (n[f] && t[f] / n[f] > lastt)
+      printf "%d %.6g %.6g %.6g %.6g %.6g %.6g %.6g %d\n", it[f] / n[f], t[f] / n[f], sr[f] / n[f], rlo[f], rhi[f], sq[f] / n[f], qlo[f], qhi[f], n[f] > file
+    close(file)
+  }
+}' "$errors"
+
+# Time to reach RMSE levels, on the longest budget of each scene. The
+# levels are multiples of the worst UPS seed's RMSE at that budget (so UPS
+# reaches 1x in every seed by construction); each seed's first crossing is
+# interpolated linearly in log(seconds) against log(RMSE) between the two
+# checkpoints around it, and is "< t1" when the first checkpoint is already
+# below. A level that some seed never reaches is "not reached" with the
+# count of seeds that did.
+awk -F, '
+NR == 1 { next }
+{
+  s = $1; b = $2 + 0
+  if (!(s in maxb) || b > maxb[s]) maxb[s] = b
+  row[++nr] = $0
+}
+END {
+  split("door darkroom cornell", scene_order, " ")
+  split("ups rapt ours-paper ours-mh", method_order, " ")
+  nl = split("3 2 1.5 1 0.75 0.5", mult, " ")
+  for (i = 1; i <= nr; i++) {
+    split(row[i], f, ",")
+    if (f[2] + 0 != maxb[f[1]]) continue
+    run = f[1] SUBSEP f[3] SUBSEP f[4]
+    if (!(run in np)) { nseeds[f[1], f[3]]++; runs[++nruns] = run }
+    np[run]++; T[run, np[run]] = f[7] + 0; R[run, np[run]] = f[8] + 0; I[run, np[run]] = f[5] + 0
+    if (f[3] == "ups" && !(f[1] in upsworst)) upsworst[f[1]] = 0
+  }
+  # sort each run by iteration (checkpoints then the final row)
+  for (ri = 1; ri <= nruns; ri++) {
+    run = runs[ri]; m = np[run]
+    for (i = 1; i <= m; i++) for (j = i + 1; j <= m; j++) if (I[run, j] < I[run, i]) {
+      x = I[run, i]; I[run, i] = I[run, j]; I[run, j] = x; x = T[run, i]; T[run, i] = T[run, j]; T[run, j] = x; x = R[run, i]; R[run, i] = R[run, j]; R[run, j] = x }
+    split(run, p, SUBSEP)
+    if (p[2] == "ups" && R[run, m] > upsworst[p[1]]) upsworst[p[1]] = R[run, m]
+  }
+  print "# Time to reach RMSE levels"
+  print ""
+  print "Render seconds until the RMSE first falls to each level, on the longest budget"
+  print "of each scene; mean over seeds (min-max). Levels: multiples of the worst UPS seed'\''s"
+  print "RMSE at that budget, so 1x is what UPS reaches in every seed by the end. Interpolated"
+  print "in log-log between checkpoints (iterations 1, 2, 4, ..., and the image at the budget)."
+  print "\"speedup\" is the UPS time over the method'\''s time at 1x."
+  for (si = 1; si <= 3; si++) {
+    s = scene_order[si]
+    if (!(s in upsworst)) continue
+    delete t1
+    print ""
+    printf "## %s (budget %s s; UPS worst RMSE %.4g)\n\n", s, maxb[s], upsworst[s]
+    printf "| method |"; for (l = 1; l <= nl; l++) printf " %sx = %.4g |", mult[l], mult[l] * upsworst[s]; print " speedup at 1x |"
+    printf "|---|"; for (l = 1; l <= nl; l++) printf "---|"; print "---|"
+    for (mi = 1; mi <= 4; mi++) {
+      meth = method_order[mi]
+      if (!nseeds[s, meth]) continue
+      printf "| %s |", meth
+      for (l = 1; l <= nl; l++) {
+        level = mult[l] * upsworst[s]; reached = 0; sum = 0; lo = -1; hi = -1; below_first = 0
+        for (ri = 1; ri <= nruns; ri++) {
+          run = runs[ri]; split(run, p, SUBSEP)
+          if (p[1] != s || p[2] != meth) continue
+          tt = -1
+          for (i = 1; i <= np[run]; i++) {
+            if (R[run, i] <= level) {
+              if (i == 1) { tt = T[run, 1]; below_first = 1 }
+              else if (R[run, i - 1] > 0 && R[run, i] > 0 && T[run, i - 1] > 0) {
+                a = (log(level) - log(R[run, i - 1])) / (log(R[run, i]) - log(R[run, i - 1]))
+                tt = exp(log(T[run, i - 1]) + a * (log(T[run, i]) - log(T[run, i - 1])))
+              } else tt = T[run, i]
+              break
+            }
+          }
+          if (tt < 0) continue
+          reached++; sum += tt
+          if (lo < 0 || tt < lo) lo = tt; if (hi < 0 || tt > hi) hi = tt
+        }
+        if (reached < nseeds[s, meth]) printf " not reached (%d of %d seeds) |", reached, nseeds[s, meth]
+        else printf " %s%.3g (%.3g-%.3g) |", below_first ? "< " : "", sum / reached, lo, hi
+        if (mult[l] == 1) { t1[meth] = (reached == nseeds[s, meth]) ? sum / reached : -1 }
+      }
+      if (meth == "ups" || t1["ups"] <= 0 || t1[meth] <= 0) printf " %s |\n", (meth == "ups") ? "1" : "-"
+      else printf " %.2f |\n", t1["ups"] / t1[meth]
+    }
+  }
+}' "$errors" > "$dir/time_to_rmse.md"
+
+echo "summarize.sh: wrote $dir/{errors.csv,shares.csv,table1.md,equal_time.md,time_to_rmse.md} and $(find "$dir/plots/data" -name '*.dat' | wc -l) curves"
