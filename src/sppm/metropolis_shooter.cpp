@@ -12,6 +12,7 @@ namespace ps {
 namespace {
 
 constexpr uint64_t kChainStreamTag = 0x636861696eULL;  // "chain"
+constexpr uint64_t kRaptShareStride = 16;
 
 NormalizationEstimate make_normalization(const MetropolisSettings& s) {
   return s.normalization == NormalizationMode::frozen ? NormalizationEstimate::frozen_after(s.normalization_iterations)
@@ -39,21 +40,25 @@ MetropolisShooter::MetropolisShooter(const RenderContext& ctx, PhotonShooting me
 }
 
 // F of a candidate (tracing its path from u when `trace`): RAPT V(p), or
-// the paper's M(p) U(p). Counts the candidate for the visible share under
-// r_vis (Table 1's second definition).
+// the paper's M(p) U(p). Counts traced candidates for the visible share
+// under r_vis (Table 1's second definition).
 void MetropolisShooter::evaluate(ChainPath& p, const PassView& view, bool trace) {
   if (trace) trace_photon_path(ctx_, p.u.data(), max_depth_, &p.path);
-  bool visible_rvis;
   if (method_ == PhotonShooting::rapt) {
     p.F = visible_under_gather_radii(p.path, view.hit_points, view.tree) ? 1.0 : 0.0;
-    visible_rvis = trace && visible_under_radius(p.path, view.hit_points, view.tree, view.r_vis);
+    // RAPT's target does not need r_vis: its share under r_vis is only a
+    // statistic, so it is measured on every kRaptShareStride-th candidate
+    // (a query per candidate would cost RAPT about 9 % of its time).
+    if (trace && candidates_seen_++ % kRaptShareStride == 0) {
+      ++record_.candidates;
+      record_.candidates_visible += visible_under_radius(p.path, view.hit_points, view.tree, view.r_vis);
+    }
   } else {
     p.F = scalar_importance_of_path(p.path, view.hit_points, view.tree, view.r_vis, m_of_pixel_);
-    visible_rvis = p.F > 0;  // every pixel's m > 0, so M U > 0 exactly when U = 1
-  }
-  if (trace) {
-    ++record_.candidates;
-    record_.candidates_visible += visible_rvis;
+    if (trace) {
+      ++record_.candidates;
+      record_.candidates_visible += p.F > 0;  // every pixel's m > 0, so M U > 0 exactly when U = 1
+    }
   }
 }
 

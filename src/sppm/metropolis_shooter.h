@@ -39,7 +39,7 @@ struct ChainPassRecord {
   int64_t iteration = 0;
   uint64_t steps = 0;
   uint64_t recorded_visible = 0;     // recorded states counted at some hit point within its current radius
-  uint64_t candidates = 0;           // traced candidate paths (uniform and mutated)
+  uint64_t candidates = 0;           // traced candidate paths (uniform and mutated); RAPT: every 16th
   uint64_t candidates_visible = 0;   // of those, visible under r_vis
   uint64_t exchanges = 0, mutations = 0, mutations_accepted = 0;
   double mutation_size = 0;          // d at the end of the pass
@@ -86,6 +86,7 @@ class MetropolisShooter {
   ReplicaExchangeChain<ChainPath> chain_;
   NormalizationEstimate normalization_;
   uint64_t uniform_paths_ = 0, uniform_visible_ = 0;  // RAPT's running ratio
+  uint64_t candidates_seen_ = 0;
   std::vector<double> m_of_pixel_;
   ChainPassRecord record_;
 };
