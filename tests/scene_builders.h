@@ -56,4 +56,11 @@ inline Material diffuse(double rho, Rgb emission = Rgb()) {
   return m;
 }
 
+inline Material mirror(const Rgb& reflectance) {
+  Material m;
+  m.kind = MaterialKind::Mirror;
+  m.albedo = reflectance;
+  return m;
+}
+
 }  // namespace ps::testing

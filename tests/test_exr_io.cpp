@@ -206,23 +206,25 @@ TEST(ExrIo, OffsetDataWindowIsReadAlone) {
   EXPECT_EQ(read.rgb, pixels);
 }
 
+// A 2 x 2 FLOAT file holding only the named channels, all 0.5, written
+// with the OpenEXR API directly (files our writer would never make).
+void write_float_channels(const std::string& path, std::initializer_list<const char*> names) {
+  Imf::Header header(2, 2);
+  for (const char* name : names) header.channels().insert(name, Imf::Channel(Imf::FLOAT));
+  std::vector<float> values(4, 0.5f);
+  Imf::FrameBuffer frame_buffer;
+  for (const char* name : names)
+    frame_buffer.insert(name, Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(values.data()), sizeof(float),
+                                         2 * sizeof(float)));
+  Imf::OutputFile file(path.c_str(), header);
+  file.setFrameBuffer(frame_buffer);
+  file.writePixels(2);
+}
+
 TEST(ExrIo, MissingColourChannelIsInputError) {
   const TempFile temp("luminance.exr");
   const std::string& path = temp.path;
-  {
-    Imf::Header header(2, 2);
-    header.channels().insert("R", Imf::Channel(Imf::FLOAT));
-    header.channels().insert("B", Imf::Channel(Imf::FLOAT));
-    header.channels().insert("Y", Imf::Channel(Imf::FLOAT));
-    std::vector<float> values(4, 0.5f);
-    Imf::FrameBuffer frame_buffer;
-    for (const char* name : {"R", "B", "Y"})
-      frame_buffer.insert(name, Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(values.data()),
-                                           sizeof(float), 2 * sizeof(float)));
-    Imf::OutputFile file(path.c_str(), header);
-    file.setFrameBuffer(frame_buffer);
-    file.writePixels(2);
-  }
+  write_float_channels(path, {"R", "B", "Y"});
   try {
     read_exr(path);
     ADD_FAILURE() << "a file without G was read";
@@ -234,17 +236,7 @@ TEST(ExrIo, MissingColourChannelIsInputError) {
 TEST(ExrIo, LuminanceOnlyFileIsInputError) {
   const TempFile temp("y_only.exr");
   const std::string& path = temp.path;
-  {
-    Imf::Header header(2, 2);
-    header.channels().insert("Y", Imf::Channel(Imf::FLOAT));
-    std::vector<float> values(4, 0.5f);
-    Imf::FrameBuffer frame_buffer;
-    frame_buffer.insert("Y", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(values.data()),
-                                        sizeof(float), 2 * sizeof(float)));
-    Imf::OutputFile file(path.c_str(), header);
-    file.setFrameBuffer(frame_buffer);
-    file.writePixels(2);
-  }
+  write_float_channels(path, {"Y"});
   try {
     read_exr(path);
     ADD_FAILURE() << "a Y-only file was read";

@@ -78,10 +78,7 @@ TEST(PathTracer, DiffusePlaneUnderSquareEmitterMatchesItsIrradiance) {
 // every pixel shows exactly R * L_e (no randomness reaches the result).
 TEST(PathTracer, MirrorShowsEmitterTimesReflectance) {
   Scene scene;
-  Material mirror;
-  mirror.kind = MaterialKind::Mirror;
-  mirror.albedo = Rgb(0.8, 0.6, 0.4);
-  uint32_t m = testing::add_material(scene, mirror);
+  uint32_t m = testing::add_material(scene, testing::mirror(Rgb(0.8, 0.6, 0.4)));
   uint32_t lamp = testing::add_material(scene, diffuse(0.0, Rgb(5.0)));
   // Mirror: the plane y = z through the origin, normal (0, 1, -1)/sqrt2 towards the camera at -z.
   add_quad(scene, Vec3(-1, -1, -1), Vec3(1, -1, -1), Vec3(1, 1, 1), Vec3(-1, 1, 1), m);

@@ -144,10 +144,7 @@ TEST(PhotonPath, DoubleSidedEmitterSendsHalfThePathsEachWayWithBothSidesFlux) {
 
 TEST(EyePass, HitPointsSitOnDiffuseSurfacesAndMirrorWeighsThem) {
   Scene scene;
-  Material mirror;
-  mirror.kind = MaterialKind::Mirror;
-  mirror.albedo = Rgb(0.8, 0.6, 0.4);
-  uint32_t m = testing::add_material(scene, mirror);
+  uint32_t m = testing::add_material(scene, testing::mirror(Rgb(0.8, 0.6, 0.4)));
   uint32_t wall = testing::add_material(scene, diffuse(0.5, Rgb(0.0)));
   uint32_t lamp = testing::add_material(scene, diffuse(0.0, Rgb(3.0)));
   add_quad(scene, Vec3(-1, -1, -1), Vec3(1, -1, -1), Vec3(1, 1, 1), Vec3(-1, 1, 1), m);  // plane y = z
