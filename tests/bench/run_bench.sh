@@ -16,6 +16,8 @@ for scene in door darkroom cornell; do
 done
 "$build/bench_trace" scenes/cornell.gltf --rays 1000000 --runs 5 --subdivide-to 90000
 echo "== SPPM per method (bench_sppm)"
+echo "   the paper's Table 1, visible shares UPS / RAPT / ours: Door 1.5 / 36.4 / 43.7 %,"
+echo "   Dark Room 23.6 / 61.9 / 71.2 %, Cornell 72.1 / 84.7 / 83.2 % (notes/results.md: two definitions)"
 for method in ups rapt ours; do
   "$build/bench_sppm" scenes/door.gltf 640 480 200000 4 "$method"
   "$build/bench_sppm" scenes/darkroom.gltf 640 480 100000 4 "$method"
