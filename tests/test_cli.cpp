@@ -127,8 +127,9 @@ TEST(Cli, UpsWritesConvergenceCheckpointsStatsAndDumps) {
   ASSERT_EQ(r.status, 0) << r.output;
   std::string csv = read_file_bytes(dir + "/ups.convergence.csv");
   EXPECT_EQ(csv.compare(0, 47, "iteration,photon_paths,render_seconds,rmse,relm"), 0) << csv;
-  EXPECT_EQ(count_lines(csv), 4) << csv;  // header + iterations 1, 2, 4
+  EXPECT_EQ(count_lines(csv), 5) << csv;  // header + iterations 1, 2, 4 and the last, 5
   EXPECT_NE(csv.find("\n4,8000,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n5,10000,"), std::string::npos) << csv;
   for (const char* f : {"/ups.iter0001.exr", "/ups.iter0002.exr", "/ups.iter0004.exr", "/dump/radius.exr",
                         "/dump/photon_count.exr", "/dump/flux.exr", "/dump/hit_points.csv"})
     EXPECT_TRUE(std::filesystem::exists(dir + f)) << f;

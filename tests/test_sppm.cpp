@@ -92,6 +92,10 @@ TEST(Sppm, LitPlaneRadianceMatchesClosedFormUnderBothRadiusRules) {
     EXPECT_GT(r.stats().visible_share(), 0.0);
     EXPECT_LT(r.stats().visible_share(), 0.2);
     EXPECT_EQ(r.stats().photon_paths, uint64_t(24 * 40000));
+    // Every 16th path is also judged under r_vis = R_0 >= the current radii.
+    EXPECT_EQ(r.stats().uniform_sampled, uint64_t(24 * 40000 / 16));
+    double rvis_share = SppmStats::share(r.stats().uniform_sampled_visible_rvis, r.stats().uniform_sampled);
+    EXPECT_GT(rvis_share, 0.9 * r.stats().visible_share());
   }
 }
 

@@ -109,6 +109,7 @@ JsonObject sppm_counters(const SppmRenderer& renderer) {
       .add("photon_rays", s.photon_rays)
       .add("uniform_pass_paths", s.uniform_pass_paths)
       .add("uniform_pass_visible_share", SppmStats::share(s.uniform_pass_visible, s.uniform_pass_paths))
+      .add("uniform_pass_visible_share_rvis", SppmStats::share(s.uniform_sampled_visible_rvis, s.uniform_sampled))
       .add("chain_paths", s.chain_paths)
       .add("chain_recorded_visible_share", SppmStats::share(s.chain_visible, s.chain_paths))
       .add("chain_candidates", s.chain_candidates)

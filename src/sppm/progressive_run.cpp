@@ -10,6 +10,20 @@
 
 namespace ps {
 
+namespace {
+
+void write_convergence_row(std::ofstream& csv, const SppmRenderer& renderer, const Image& reference, const Image& image,
+                           double render_seconds) {
+  const SppmStats& s = renderer.stats();
+  ImageMetrics m = compare_images(reference, image);
+  char row[256];
+  std::snprintf(row, sizeof row, "%lld,%llu,%.6f,%.9g,%.9g\n", (long long)s.iterations,
+                (unsigned long long)s.photon_paths, render_seconds, m.rmse, m.relmse);
+  csv << row;
+}
+
+}  // namespace
+
 double run_progressive(SppmRenderer& renderer, const ProgressiveRunSettings& settings) {
   std::ofstream csv;
   if (settings.reference) {
@@ -37,16 +51,16 @@ double run_progressive(SppmRenderer& renderer, const ProgressiveRunSettings& set
     }
     if (settings.reference && is_checkpoint(s.iterations)) {
       Image image = renderer.image();
-      ImageMetrics m = compare_images(*settings.reference, image);
-      char row[256];
-      std::snprintf(row, sizeof row, "%lld,%llu,%.6f,%.9g,%.9g\n", (long long)s.iterations,
-                    (unsigned long long)s.photon_paths, render_seconds, m.rmse, m.relmse);
-      csv << row;
+      write_convergence_row(csv, renderer, *settings.reference, image, render_seconds);
       char name[32];
       std::snprintf(name, sizeof name, ".iter%04lld.exr", (long long)s.iterations);
       write_exr(settings.checkpoint_prefix + name, image);
     }
   }
+  // The last iteration ends the curve even when it is no checkpoint (a
+  // time budget rarely ends on a power of two).
+  if (settings.reference && renderer.stats().iterations > 0 && !is_checkpoint(renderer.stats().iterations))
+    write_convergence_row(csv, renderer, *settings.reference, renderer.image(), render_seconds);
   if (!settings.quiet)
     std::fprintf(stderr, "\rsppm: %lld iterations, %llu photon paths, %.2f s\n", (long long)renderer.stats().iterations,
                  (unsigned long long)renderer.stats().photon_paths, render_seconds);

@@ -1,6 +1,7 @@
 // Driving an SPPM renderer over iterations: the stopping rule (iterations
 // and/or a time budget), the progress line, and the convergence record
-// against a reference (a CSV row and an image at iterations 1, 2, 4, 8, ...).
+// against a reference (a CSV row and an image at iterations 1, 2, 4, 8, ...,
+// and a last CSV row at the final iteration).
 #pragma once
 
 #include <string>

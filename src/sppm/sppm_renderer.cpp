@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "math/rng.h"
+#include "sppm/path_targets.h"
 #include "util/error.h"
 #include "util/timer.h"
 
@@ -13,6 +14,7 @@ namespace {
 
 // Tags that keep the eye pass's and the photon pass's random streams apart.
 constexpr uint64_t kPhotonStreamTag = 0x70686f746f6e73ULL;  // "photons"
+constexpr int64_t kUniformShareStride = 16;  // SppmStats::uniform_sampled
 
 }  // namespace
 
@@ -124,6 +126,10 @@ void SppmRenderer::uniform_photon_pass() {
     for (Real& v : u_) v = rng.uniform();
     trace_photon_path(ctx_, u_.data(), settings_.max_depth, &path_);
     size_t counted = record_photon_path(path_, 1.0, eye_.hit_points, tree_, ctx_.scene, &sums_);
+    if (k % kUniformShareStride == 0) {
+      ++stats_.uniform_sampled;
+      stats_.uniform_sampled_visible_rvis += visible_under_radius(path_, eye_.hit_points, tree_, r_vis_);
+    }
     ++stats_.photon_paths;
     ++stats_.uniform_pass_paths;
     stats_.visible_paths += counted > 0;

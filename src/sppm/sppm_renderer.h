@@ -49,6 +49,9 @@ struct SppmStats {
   uint64_t photon_paths = 0;      // N_paths: every recorded path, those that hit nothing included
   uint64_t visible_paths = 0;     // recorded paths with a photon counted at some hit point (current radii)
   uint64_t uniform_pass_paths = 0, uniform_pass_visible = 0;  // the same, over UPS passes only
+  // UPS paths visible under r_vis (Table 1's second definition), measured
+  // on every 16th path so the statistic costs UPS next to nothing.
+  uint64_t uniform_sampled = 0, uniform_sampled_visible_rvis = 0;
   uint64_t chain_paths = 0, chain_visible = 0;                // the same, over chain passes only
   uint64_t chain_candidates = 0, chain_candidates_visible = 0;  // traced candidates; visible under r_vis
   double map_seconds = 0;         // building the paper's maps

@@ -48,13 +48,14 @@ int main(int argc, char** argv) {
     std::printf(
         "scene=%s method=%s size=%dx%d photons_per_pass=%lld iterations=%lld s_per_iteration=%.3f eye_s=%.3f "
         "kdtree_s=%.3f ups_pass_photon_s=%.3f chain_pass_photon_s=%.3f map_s=%.3f photon_paths_per_s=%.0f "
-        "peak_mib=%.1f ups_visible_share=%.4f chain_recorded_visible_share=%.4f chain_candidates_visible_share_rvis=%.4f "
+        "peak_mib=%.1f ups_visible_share=%.4f ups_visible_share_rvis=%.4f chain_recorded_visible_share=%.4f chain_candidates_visible_share_rvis=%.4f "
         "R0=%.5g\n",
         path.c_str(), method.c_str(), width, height, photons, (long long)s.iterations, seconds / n, s.eye_seconds / n,
         s.tree_seconds / n, uniform_passes > 0 ? uniform_photon_s / uniform_passes : 0.0,
         chain_passes > 0 ? s.chain_photon_seconds / chain_passes : 0.0, s.map_seconds,
         double(s.photon_paths) / s.photon_seconds, ps::peak_memory_mib(),
         ps::SppmStats::share(s.uniform_pass_visible, s.uniform_pass_paths),
+        ps::SppmStats::share(s.uniform_sampled_visible_rvis, s.uniform_sampled),
         ps::SppmStats::share(s.chain_visible, s.chain_paths),
         ps::SppmStats::share(s.chain_candidates_visible, s.chain_candidates), renderer.initial_radius());
     return 0;
