@@ -29,14 +29,14 @@ json_number() { awk -v k="\"$2\":" '$1 == k && $2 !~ /^"/ { v = $2; sub(/,$/, ""
 errors=$dir/errors.csv
 shares=$dir/shares.csv
 echo "scene,budget_seconds,method,seed,iteration,photon_paths,render_seconds,rmse,relmse,row" > "$errors"
-echo "scene,budget_seconds,method,seed,iterations,photon_paths,visible_share,chain_recorded_visible_share,chain_candidates_visible_share_rvis,uniform_pass_visible_share,chain_paths,map_seconds,render_seconds" > "$shares"
+echo "scene,budget_seconds,method,seed,iterations,photon_paths,visible_share,chain_recorded_visible_share,chain_candidates_visible_share_rvis,uniform_pass_visible_share,chain_paths,map_seconds,render_seconds,uniform_pass_visible_share_rvis" > "$shares"
 tail -n +2 "$manifest" | while IFS=$'\t' read -r scene budget method seed _w _h _photons _exposure _ref run; do
   [ -f "$run/final.csv" ] || { echo "summarize.sh: $run has no final.csv (unfinished run); left out" >&2; continue; }
   key="$scene,$budget,$method,$seed"
   tail -n +2 "$run/render.convergence.csv" | sed "s/^/$key,/; s/\$/,checkpoint/" >> "$errors"
   tail -n +2 "$run/final.csv" | sed "s/^/$key,/; s/\$/,final/" >> "$errors"
   s=$run/stats.json
-  echo "$key,$(json_number "$s" iterations),$(json_number "$s" photon_paths),$(json_number "$s" visible_share),$(json_number "$s" chain_recorded_visible_share),$(json_number "$s" chain_candidates_visible_share_rvis),$(json_number "$s" uniform_pass_visible_share),$(json_number "$s" chain_paths),$(json_number "$s" map_seconds),$(json_number "$s" render_seconds)" >> "$shares"
+  echo "$key,$(json_number "$s" iterations),$(json_number "$s" photon_paths),$(json_number "$s" visible_share),$(json_number "$s" chain_recorded_visible_share),$(json_number "$s" chain_candidates_visible_share_rvis),$(json_number "$s" uniform_pass_visible_share),$(json_number "$s" chain_paths),$(json_number "$s" map_seconds),$(json_number "$s" render_seconds),$(json_number "$s" uniform_pass_visible_share_rvis)" >> "$shares"
 done
 
 # Table 1. The paper's values by scene and budget rank (Door: 10 min, then
@@ -58,7 +58,7 @@ NR == 1 { next }
 {
   k = $1 SUBSEP $2 SUBSEP $3
   cnt[k]++; iters[k] += $5; paths[k] += $6
-  add(k, "vis", $7); add(k, "chain", $8); add(k, "cand", $9); add(k, "uni", $10)
+  add(k, "vis", $7); add(k, "chain", $8); add(k, "cand", $9); add(k, "uni", $10); add(k, "unirvis", $14)
   if (!(($1, $2) in seen_budget)) { seen_budget[$1, $2] = 1; nb[$1]++; budgets[$1, nb[$1]] = $2 }
 }
 END {
@@ -74,7 +74,8 @@ END {
   print "  (`chain_recorded_visible_share`);"
   print "- **candidates, r_vis**: traced candidate paths (uniform companions and mutations)"
   print "  visible under the fixed visibility radius r_vis = R_0"
-  print "  (`chain_candidates_visible_share_rvis`). UPS has no chain: its columns are -."
+  print "  (`chain_candidates_visible_share_rvis`); for UPS, its paths visible under r_vis"
+  print "  (`uniform_pass_visible_share_rvis`, every 16th path). UPS has no chain: \"recorded, chain\" is -."
   print ""
   print "| scene | budget (paper) | method | iterations | photon paths | recorded, all | recorded, chain | candidates, r_vis | paper |"
   print "|---|---|---|---|---|---|---|---|---|"
@@ -91,7 +92,7 @@ END {
         pm = (m ~ /^ours/) ? "ours" : m
         pv = ((s, r, pm) in paper) ? paper[s, r, pm] : "-"
         chain = (m == "ups") ? "-" : cell(k, "chain")
-        cand = (m == "ups") ? "-" : cell(k, "cand")
+        cand = (m == "ups") ? cell(k, "unirvis") : cell(k, "cand")
         printf "| %s | %s s (%s) | %s | %.0f | %.3g | %s | %s | %s | %s |\n", s, b, ((s, r) in ptime) ? ptime[s, r] : "-", m, iters[k] / cnt[k], paths[k] / cnt[k], cell(k, "vis"), chain, cand, pv
       }
     }
