@@ -190,5 +190,12 @@ TEST(MetropolisEquations, AdaptationRejectsBadCounts) {
     EXPECT_THROW(adapted_mutation_size(d, 1, 2), std::invalid_argument);
 }
 
+TEST(MetropolisEquations, Eq5ChainPathWeightIsOneOrOneOverM) {
+  EXPECT_DOUBLE_EQ(chain_path_weight(1.0, true), 1.0);    // RAPT: V = 1
+  EXPECT_DOUBLE_EQ(chain_path_weight(0.25, false), 4.0);  // ours: 1 / M
+  EXPECT_THROW(chain_path_weight(0.0, false), std::invalid_argument);
+  EXPECT_THROW(chain_path_weight(std::nan(""), true), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace ps

@@ -58,4 +58,10 @@ double adapted_mutation_size(double d, uint64_t accepted, uint64_t m) {
   return std::clamp(next, kMinMutationSize, kMaxMutationSize);
 }
 
+double chain_path_weight(double F_state, bool binary_target) {
+  if (!(F_state > 0) || !std::isfinite(F_state))
+    throw std::invalid_argument("Eq. (5): a recorded chain state needs F > 0, got " + std::to_string(F_state));
+  return binary_target ? 1.0 : 1.0 / F_state;
+}
+
 }  // namespace ps

@@ -66,4 +66,15 @@ constexpr double kInitialMutationSize = 1.0;
 // The result always lies in [kMinMutationSize, kMaxMutationSize].
 double adapted_mutation_size(double d, uint64_t accepted, uint64_t m);
 
+// Eq. (5)'s path weight 1/F(P) for a recorded chain state, up to the
+// constant the photon image is multiplied by at display time
+// (equations.md, Eq. (5) and (11)):
+//   RAPT, F = V / integral(V):  1 / F = 1 on every state (V = 1), the image
+//                               times (visible / all uniform paths);
+//   ours, F = M U / f:          1 / F = 1 / M(P) on every state (U = 1),
+//                               the image times f.
+// The state's unnormalized target F_state (V, or M U) must be > 0 and
+// finite: a state with F = 0 records nothing (std::invalid_argument).
+double chain_path_weight(double F_state, bool binary_target);
+
 }  // namespace ps

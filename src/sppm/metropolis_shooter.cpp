@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "paper/metropolis_equations.h"
 #include "sppm/path_targets.h"
 #include "util/error.h"
 
@@ -96,9 +97,7 @@ ChainPassRecord MetropolisShooter::run_pass(int64_t iteration, int64_t steps, co
     const ChainPath& x = chain_.current();
     ++record_.steps;
     if (!(x.F > 0)) continue;  // re-evaluated to F = 0: it adds nothing (r_vis >= every radius)
-    // Eq. (5)'s 1/F(P) up to the constant the image is scaled by at display:
-    // RAPT 1 (times visible/all), ours 1/M(P) (times f).
-    double inv_F = method_ == PhotonShooting::rapt ? 1.0 : 1.0 / x.F;
+    double inv_F = chain_path_weight(x.F, method_ == PhotonShooting::rapt);  // Eq. (5)
     size_t counted = record_photon_path(x.path, inv_F, hit_points, tree, ctx_.scene, sums);
     record_.recorded_visible += counted > 0;
   }
