@@ -152,13 +152,8 @@ TEST(Spawn, SpawnedRaysNeverHitTheirOwnTriangle) {
 
 // A hit at a uniformly chosen point of triangle t.
 Hit point_on(const Scene& s, uint32_t t, Rng& rng) {
-  TriangleHit th;
-  sample_uniform_triangle(rng.uniform(), rng.uniform(), &th.b0, &th.b1);
-  th.b2 = 1 - th.b0 - th.b1;
-  th.t = 0;
-  Hit h;
-  fill_hit(s.triangles[t], int32_t(t), th, &h);
-  return h;
+  Real u1 = rng.uniform(), u2 = rng.uniform();
+  return sample_point_on_triangle(s.triangles[t], int32_t(t), u1, u2);
 }
 
 TEST(Spawn, ShadowRaysBetweenFacingTrianglesAreNotOccludedByTheirEnds) {

@@ -114,4 +114,9 @@ inline bool intersect_triangle(const WatertightRay& r, Real tmin, Real tmax, con
 // by the BVH and the brute-force queries so that both fill the same bits.
 void fill_hit(const Triangle& tri, int32_t number, const TriangleHit& th, Hit* hit);
 
+// A point uniform by area on triangle `number` (barycentrics from u1 u2,
+// math/sampling.h), filled like a ray hit at t = 0: position, error bound
+// and front normal, so rays can be spawned from it (emitters, benchmarks).
+Hit sample_point_on_triangle(const Triangle& tri, int32_t number, Real u1, Real u2);
+
 }  // namespace ps

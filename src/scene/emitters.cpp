@@ -49,11 +49,7 @@ EmitterPoint sample_emitter_point(const Scene& scene, const EmitterTable& table,
   e.entry = table.pick(u_pick);
   int32_t t = table.triangle[e.entry];
   const Triangle& tri = scene.triangles[size_t(t)];
-  TriangleHit at;
-  sample_uniform_triangle(u1, u2, &at.b0, &at.b1);
-  at.b2 = 1 - at.b0 - at.b1;
-  at.t = 0;
-  fill_hit(tri, t, at, &e.hit);  // position, error bound and normal as for ray hits
+  e.hit = sample_point_on_triangle(tri, t, u1, u2);
   e.pdf_area = table.pdf[e.entry] / table.area[e.entry];
   return e;
 }

@@ -126,12 +126,8 @@ std::vector<Ray> make_rays(const Scene& scene, size_t count) {
     double u = rng.uniform_double() * total;
     size_t k = size_t(std::upper_bound(cumulative.begin(), cumulative.end(), u) - cumulative.begin());
     uint32_t t = candidates[std::min(k, candidates.size() - 1)];
-    TriangleHit th;
-    sample_uniform_triangle(rng.uniform(), rng.uniform(), &th.b0, &th.b1);
-    th.b2 = 1 - th.b0 - th.b1;
-    th.t = 0;
-    Hit from;
-    fill_hit(scene.triangles[t], int32_t(t), th, &from);
+    Real u1 = rng.uniform(), u2 = rng.uniform();
+    Hit from = sample_point_on_triangle(scene.triangles[t], int32_t(t), u1, u2);
     Vec3 local = sample_cosine_hemisphere(rng.uniform(), rng.uniform());
     rays.push_back(spawn_ray(from, Frame(from.ng).to_world(local)));
   }
