@@ -61,11 +61,14 @@ clean:
 # The paper's experiments (issue #5; tests/experiments/, notes/results.md):
 #   make references         the reference image per scene into scenes/ (hours)
 #   make experiments        the full experiment into notes/results/full/ (about 16 h)
+#   make references-scaled  the references at a sixteenth of the pixels (about 32 min)
+#   make experiments-scaled the experiment at a sixteenth of pixels, photons and
+#                           time, into notes/results/scaled/ (about 65 min)
 #   make experiments-quick  the same pipeline, small, into notes/results/quick/ (minutes)
 # Only these targets install the plotting and image tools.
 EXPERIMENT_PACKAGES := gnuplot-nox imagemagick fonts-dejavu-core
 
-.PHONY: experiment-deps references experiments experiments-quick
+.PHONY: experiment-deps references experiments experiments-quick references-scaled experiments-scaled
 
 experiment-deps:
 	@$(MAKE) --no-print-directory deps PACKAGES="$(PACKAGES) $(EXPERIMENT_PACKAGES)"
@@ -75,6 +78,12 @@ references: build
 
 experiments: build experiment-deps
 	PHOTONSHOOT=$(BIN) JOBS=$(JOBS) bash tests/experiments/run_experiments.sh full
+
+references-scaled: build
+	PHOTONSHOOT=$(BIN) bash tests/experiments/make_references.sh --profile scaled --out-dir scenes/reference-scaled --jobs $(JOBS)
+
+experiments-scaled: build experiment-deps
+	PHOTONSHOOT=$(BIN) JOBS=$(JOBS) bash tests/experiments/run_experiments.sh scaled
 
 experiments-quick: build experiment-deps
 	PHOTONSHOOT=$(BIN) JOBS=$(JOBS) bash tests/experiments/run_experiments.sh quick

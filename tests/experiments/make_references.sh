@@ -28,6 +28,10 @@
 # Expected running time (profile full, one core per reference; --jobs 2 runs
 # two at once): cornell 512x512 pt 32768 spp ~2.5 h, door 640x480 pt 65536 spp
 # ~7 h, darkroom 640x480 UPS 8 h; about 10 h wall clock with --jobs 2.
+# Profile scaled (the experiments' scaled variant: 160x120, Cornell 128x128,
+# a sixteenth of the photons per pass): cornell pt 16384 spp ~6.5 min, door
+# pt 65536 spp ~32 min, darkroom UPS 1500 s; about 32 min with --jobs 2
+# (run it as: make references-scaled; it writes scenes/reference-scaled/).
 # Profile quick (the experiments' quick variant, 80x60 and 64x64): ~2 min.
 # --scale F multiplies every spp count and time budget (0.001: a check that
 # the script works in a minute; the noise estimates then say so).
@@ -61,13 +65,21 @@ settings() {
     full:cornell)   echo "pt 512 512 32768 0" ;;
     full:door)      echo "pt 640 480 65536 -1" ;;
     full:darkroom)  echo "ups 640 480 28800 -1" ;;
+    scaled:cornell) echo "pt 128 128 16384 0" ;;
+    scaled:door)    echo "pt 160 120 65536 -1" ;;
+    scaled:darkroom) echo "ups 160 120 1500 -1" ;;
     quick:cornell)  echo "pt 64 64 8192 0" ;;
     quick:door)     echo "pt 80 60 16384 -1" ;;
     quick:darkroom) echo "ups 80 60 40 -1" ;;
     *) echo "make_references.sh: no settings for profile '$profile', scene '$1'" >&2; return 2 ;;
   esac
 }
-photons_of() { case "$1" in door) echo 200000 ;; darkroom) echo 100000 ;; cornell) echo 50000 ;; esac; }
+# The paper's photons per pass; profile scaled has a sixteenth of its pixels
+# and so a sixteenth of its photons (run_experiments.sh, variant scaled).
+photons_of() {
+  local d=1; [ "$profile" = scaled ] && d=16
+  case "$1" in door) echo $((200000 / d)) ;; darkroom) echo $((100000 / d)) ;; cornell) echo $((50000 / d)) ;; esac
+}
 scaled() { awk -v a="$1" -v s="$scale" -v min="$2" 'BEGIN { v = a * s; if (v < min) v = min; printf "%d", v + 0.5 }'; }
 
 # The reference's own noise, from two short independent runs at the same

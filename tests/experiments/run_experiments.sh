@@ -3,7 +3,7 @@
 # three scenes (issue #5, item 2). Every method at equal time budgets,
 # several seeds each; then the tables, plots and figures.
 #
-#   tests/experiments/run_experiments.sh quick|full
+#   tests/experiments/run_experiments.sh quick|scaled|full
 #
 # Methods: ups (uniform shooting), rapt, ours-paper (the paper's method with
 # its published exchange), ours-mh (with the exchange that keeps F
@@ -16,6 +16,16 @@
 #          References: scenes/reference_<scene>.exr when it has this
 #          resolution, else a quick one rendered here (make_references.sh
 #          --profile quick, ~2 min). Expected: about 4 min on 2 cores.
+#   scaled the full experiment with a sixteenth of its pixels, of its photons
+#          per pass and of its budgets: 160x120 (Cornell 128x128), 12.5K /
+#          6.25K / 3.125K photons per pass, budgets Door 37.5 s and 225 s,
+#          Dark Room 225 s, Cornell 112.5 s, seeds 1 2 3. Every stage costs
+#          in proportion to pixels or photons, so each run does about as many
+#          iterations, with as many photons per pixel, as the full run would:
+#          the same regime in a sixteenth of the time (notes/results.md says
+#          where this holds). Needs scenes/reference-scaled/ (make
+#          references-scaled, ~32 min). 4 methods x 3 seeds x 600 s = 2 h of
+#          runs: about 65 min wall clock with JOBS=2. Resumes like full.
 #   full   the paper's settings: 640x480 (Cornell 512x512, Table 1) with
 #          200K / 100K / 50K photons per pass, budgets Door 10 and 60 min,
 #          Dark Room 60 min, Cornell 30 min, seeds 1 2 3; needs
@@ -27,7 +37,8 @@
 #
 # Environment: JOBS (runs at once, default 2; each run is single-threaded),
 # RESULTS_DIR (instead of notes/results/<variant>), REF_DIR (instead of
-# scenes/, where the references are looked for),
+# scenes/, or scenes/reference-scaled/ for scaled: where the references are
+# looked for),
 # SEEDS (e.g. "1 2 3 4 5"), TIME_SCALE (multiplies every budget; 0.25 gives
 # a 4 h full run at the paper's resolution), PHOTONSHOOT (the binary),
 # KEEP_CHECKPOINTS=1 (keep the EXR of every checkpoint; deleted by default,
@@ -44,15 +55,15 @@ here=tests/experiments
 
 variant=${1:-}
 case "$variant" in
-  quick|full) ;;
-  *) echo "usage: $0 quick|full" >&2; exit 2 ;;
+  quick|scaled|full) ;;
+  *) echo "usage: $0 quick|scaled|full" >&2; exit 2 ;;
 esac
 BIN=${PHOTONSHOOT:-build/photonshoot}
 [ -x "$BIN" ] || { echo "run_experiments.sh: $BIN not found; build first (make build)" >&2; exit 1; }
 JOBS=${JOBS:-2}
 TIME_SCALE=${TIME_SCALE:-1}
 OUT=${RESULTS_DIR:-notes/results/$variant}
-REF_DIR=${REF_DIR:-scenes}
+if [ "$variant" = scaled ]; then REF_DIR=${REF_DIR:-scenes/reference-scaled}; else REF_DIR=${REF_DIR:-scenes}; fi
 METHODS="ups rapt ours-paper ours-mh"
 
 # scene width height photons exposure budgets (seconds, before TIME_SCALE)
@@ -61,6 +72,11 @@ if [ "$variant" = quick ]; then
   SCENES="door 80 60 20000 -1 2,8
 darkroom 80 60 10000 -1 8
 cornell 64 64 5000 0 4"
+elif [ "$variant" = scaled ]; then
+  SEEDS=${SEEDS:-1 2 3}
+  SCENES="door 160 120 12500 -1 37.5,225
+darkroom 160 120 6250 -1 225
+cornell 128 128 3125 0 112.5"
 else
   SEEDS=${SEEDS:-1 2 3}
   SCENES="door 640 480 200000 -1 600,3600
@@ -99,7 +115,7 @@ while read -r scene w h _; do
     { [ -f "${REF[$scene]}" ] && [ "$(txt_value "$OUT/references/reference_$scene.txt" width)" = "$w" ] &&
       [ "$(txt_value "$OUT/references/reference_$scene.txt" height)" = "$h" ]; } || need_quick+=("$scene")
   else
-    echo "run_experiments.sh: $REF_DIR/reference_$scene.exr at ${w}x${h} is missing; run 'make references' first" >&2
+    echo "run_experiments.sh: $REF_DIR/reference_$scene.exr at ${w}x${h} is missing; run 'make references$( [ "$variant" = scaled ] && echo -scaled)' first" >&2
     exit 1
   fi
 done <<<"$SCENES"
@@ -160,7 +176,7 @@ while read -r scene w h photons exposure budgets; do
   done
 done <<<"$SCENES"
 
-total_cpu=$(for j in "${jobs_list[@]}"; do echo "$j"; done | awk '{ s += $6 } END { print s }')
+total_cpu=$(for j in "${jobs_list[@]}"; do echo "$j"; done | awk '{ s += $6 } END { printf "%d", s }')
 echo "== ${#jobs_list[@]} runs, $total_cpu s of budgets, $JOBS at a time (about $(( total_cpu / JOBS / 60 )) min)"
 running=0 n=0 failed=0
 for j in "${jobs_list[@]}"; do

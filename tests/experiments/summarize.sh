@@ -123,10 +123,11 @@ END {
   print "# Equal-time errors"
   print ""
   print "The image at each budget against the reference: mean over seeds (min-max);"
-  print "relMSE uses eps = 0.01. \"vs ups\" is the mean RMSE over UPS'\''s mean RMSE."
+  print "relMSE uses eps = 0.01. \"vs ups\" (\"vs rapt\") is the mean RMSE over UPS'\''s (RAPT'\''s)"
+  print "mean RMSE at the same budget: below 1, the method beats it."
   print ""
-  print "| scene | budget (s) | method | seeds | render seconds | RMSE | relMSE | RMSE vs ups |"
-  print "|---|---|---|---|---|---|---|---|"
+  print "| scene | budget (s) | method | seeds | render seconds | RMSE | relMSE | RMSE vs ups | RMSE vs rapt |"
+  print "|---|---|---|---|---|---|---|---|---|"
   for (si = 1; si <= 3; si++) {
     s = scene_order[si]
     for (i = 1; i <= nb[s]; i++) for (j = i + 1; j <= nb[s]; j++) if (bl[s, j] + 0 < bl[s, i] + 0) { t = bl[s, i]; bl[s, i] = bl[s, j]; bl[s, j] = t }
@@ -135,8 +136,10 @@ END {
       for (mi = 1; mi <= 4; mi++) {
         m = method_order[mi]; k = s SUBSEP b SUBSEP m
         if (!n[k]) continue
+        kr = s SUBSEP b SUBSEP "rapt"
         ratio = (n[ku] && sr[ku] > 0) ? sprintf("%.2f", (sr[k] / n[k]) / (sr[ku] / n[ku])) : "-"
-        printf "| %s | %s | %s | %d | %.1f | %.4g (%.4g-%.4g) | %.4g (%.4g-%.4g) | %s |\n", s, b, m, n[k], st[k] / n[k], sr[k] / n[k], rlo[k], rhi[k], sq[k] / n[k], qlo[k], qhi[k], ratio
+        ratio_rapt = (n[kr] && sr[kr] > 0) ? sprintf("%.2f", (sr[k] / n[k]) / (sr[kr] / n[kr])) : "-"
+        printf "| %s | %s | %s | %d | %.1f | %.4g (%.4g-%.4g) | %.4g (%.4g-%.4g) | %s | %s |\n", s, b, m, n[k], st[k] / n[k], sr[k] / n[k], rlo[k], rhi[k], sq[k] / n[k], qlo[k], qhi[k], ratio, ratio_rapt
       }
     }
   }
