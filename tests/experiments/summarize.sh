@@ -15,6 +15,9 @@
 #                           visible share, the paper's numbers beside
 #   DIR/equal_time.md       RMSE and relMSE at each budget, per method
 #   DIR/time_to_rmse.md     time each method needs to reach given RMSE levels
+#   DIR/cost.md             where each method's time goes: photon paths and
+#                           new chain states per second of photon pass, the
+#                           share of render time in photon passes, map time
 #   DIR/plots/data/*.dat    the curves for the gnuplot scripts
 # All numbers over seeds are the mean with the (min - max) spread.
 set -euo pipefail
@@ -270,4 +273,58 @@ END {
   }
 }' "$errors" > "$dir/time_to_rmse.md"
 
-echo "summarize.sh: wrote $dir/{errors.csv,shares.csv,table1.md,equal_time.md,time_to_rmse.md} and $(find "$dir/plots/data" -name '*.dat' | wc -l) curves"
+# Cost: per run, the counters behind the photon pass's throughput; a "new
+# state" is an accepted mutation or exchange (a UPS path is always new).
+cost=$dir/cost.csv
+echo "scene,budget_seconds,method,seed,iterations,photon_paths,photon_pass_seconds,render_seconds,map_seconds,chain_paths,chain_candidates,mutations,acceptance_rate,exchanges" > "$cost"
+tail -n +2 "$manifest" | while IFS=$'\t' read -r scene budget method seed _w _h _photons _exposure _ref run; do
+  [ -f "$run/final.csv" ] || continue
+  s=$run/stats.json
+  line="$scene,$budget,$method,$seed"
+  for k in iterations photon_paths photon_pass_seconds render_seconds map_seconds chain_paths chain_candidates mutations acceptance_rate exchanges; do
+    line="$line,$(json_number "$s" "$k")"
+  done
+  echo "$line" >> "$cost"
+done
+awk -F, '
+function num(x) { return (x == "nan" || x == "") ? 0 : x + 0 }
+NR == 1 { next }
+{
+  k = $1 SUBSEP $2 SUBSEP $3; n[k]++
+  it[k] += $5; pp[k] += $6; ps[k] += $7; rs[k] += $8; ms[k] += num($9)
+  cp = num($10); muts[k] += num($12); chain[k] += cp
+  news = (cp > 0) ? num($12) * num($13) + num($14) + ($6 - cp) : $6   # chain: accepted proposals, plus the UPS preprocessing paths
+  nw[k] += news
+  if (!(($1, $2) in bseen)) { bseen[$1, $2] = 1; nb[$1]++; bl[$1, nb[$1]] = $2 }
+}
+END {
+  split("door darkroom cornell", scene_order, " ")
+  split("ups rapt ours-paper ours-mh", method_order, " ")
+  print "# Where the time goes"
+  print ""
+  print "Means over seeds. \"paths/s\": photon paths recorded per second of photon pass"
+  print "(a chain step records one path, new or repeated); \"new/s\": of them, the ones"
+  print "that are new (UPS: all; chain: accepted mutations and exchanges, plus the"
+  print "preprocessing UPS paths of ours); \"traced per path\": candidate paths traced"
+  print "per chain step (the uniform companion and, when it is invisible, a mutation);"
+  print "\"photon pass\": its share of the render time (the rest: eye pass, kd-tree,"
+  print "statistics, maps); \"maps\": seconds spent building the maps of Eq. (6)-(10)."
+  print ""
+  print "| scene | budget (s) | method | iterations | paths/s | new/s | traced per path | photon pass | maps (s) |"
+  print "|---|---|---|---|---|---|---|---|---|"
+  for (si = 1; si <= 3; si++) {
+    s = scene_order[si]
+    for (i = 1; i <= nb[s]; i++) for (j = i + 1; j <= nb[s]; j++) if (bl[s, j] + 0 < bl[s, i] + 0) { t = bl[s, i]; bl[s, i] = bl[s, j]; bl[s, j] = t }
+    for (bi = 1; bi <= nb[s]; bi++) {
+      b = bl[s, bi]
+      for (mi = 1; mi <= 4; mi++) {
+        m = method_order[mi]; k = s SUBSEP b SUBSEP m
+        if (!n[k]) continue
+        tpp = (chain[k] > 0) ? sprintf("%.2f", (chain[k] + muts[k]) / chain[k]) : "-"
+        printf "| %s | %s | %s | %.0f | %.0fK | %.0fK | %s | %.1f %% | %.3f |\n", s, b, m, it[k] / n[k], (ps[k] > 0) ? pp[k] / ps[k] / 1000 : 0, (ps[k] > 0) ? nw[k] / ps[k] / 1000 : 0, tpp, (rs[k] > 0) ? 100 * ps[k] / rs[k] : 0, ms[k] / n[k]
+      }
+    }
+  }
+}' "$cost" > "$dir/cost.md"
+
+echo "summarize.sh: wrote $dir/{errors.csv,shares.csv,table1.md,equal_time.md,time_to_rmse.md,cost.csv,cost.md} and $(find "$dir/plots/data" -name '*.dat' | wc -l) curves"
