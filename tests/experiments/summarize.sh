@@ -42,15 +42,24 @@ tail -n +2 "$manifest" | while IFS=$'\t' read -r scene budget method seed _w _h 
   echo "$key,$(json_number "$s" iterations),$(json_number "$s" photon_paths),$(json_number "$s" visible_share),$(json_number "$s" chain_recorded_visible_share),$(json_number "$s" chain_candidates_visible_share_rvis),$(json_number "$s" uniform_pass_visible_share),$(json_number "$s" chain_paths),$(json_number "$s" map_seconds),$(json_number "$s" render_seconds),$(json_number "$s" uniform_pass_visible_share_rvis)" >> "$shares"
 done
 
+# Shared by the tables' awk programs: the scene and method orders, and each
+# scene's budgets (add_budget as rows come; sort_budgets gives them in
+# increasing order as budget_list[scene, 1..nbudgets[scene]]).
+awk_common='
+function add_budget(s, b) { if (!((s, b) in budget_seen)) { budget_seen[s, b] = 1; nbudgets[s]++; budget_list[s, nbudgets[s]] = b } }
+function sort_budgets(s,   i, j, t) {
+  for (i = 1; i <= nbudgets[s]; i++) for (j = i + 1; j <= nbudgets[s]; j++)
+    if (budget_list[s, j] + 0 < budget_list[s, i] + 0) { t = budget_list[s, i]; budget_list[s, i] = budget_list[s, j]; budget_list[s, j] = t }
+}
+BEGIN { split("door darkroom cornell", scene_order, " "); split("ups rapt ours-paper ours-mh", method_order, " ") }'
+
 # Table 1. The paper's values by scene and budget rank (Door: 10 min, then
 # 60 min; one budget for the others), from its Table 1.
-awk -F, '
+awk -F, "$awk_common"'
 function pct(x) { return sprintf("%.1f %%", 100 * x) }
 function cell(k, c,   n) { n = cnt[k]; if (!n) return "-"; return sprintf("%s (%.1f-%.1f)", pct(sum[k, c] / n), 100 * lo[k, c], 100 * hi[k, c]) }
 function add(k, c, v) { sum[k, c] += v; if (!((k, c) in lo) || v < lo[k, c]) lo[k, c] = v; if (!((k, c) in hi) || v > hi[k, c]) hi[k, c] = v }
 BEGIN {
-  split("door darkroom cornell", scene_order, " ")
-  split("ups rapt ours-paper ours-mh", method_order, " ")
   paper["door", 1, "ups"] = "1.5 %";  paper["door", 1, "rapt"] = "36.4 %"; paper["door", 1, "ours"] = "43.7 %"
   paper["door", 2, "ups"] = "1.2 %";  paper["door", 2, "rapt"] = "30.5 %"; paper["door", 2, "ours"] = "41.6 %"
   paper["darkroom", 1, "ups"] = "23.6 %"; paper["darkroom", 1, "rapt"] = "61.9 %"; paper["darkroom", 1, "ours"] = "71.2 %"
@@ -62,7 +71,7 @@ NR == 1 { next }
   k = $1 SUBSEP $2 SUBSEP $3
   cnt[k]++; iters[k] += $5; paths[k] += $6
   add(k, "vis", $7); add(k, "chain", $8); add(k, "cand", $9); add(k, "uni", $10); add(k, "unirvis", $14)
-  if (!(($1, $2) in seen_budget)) { seen_budget[$1, $2] = 1; nb[$1]++; budgets[$1, nb[$1]] = $2 }
+  add_budget($1, $2)
 }
 END {
   print "# Table 1 as measured"
@@ -84,11 +93,9 @@ END {
   print "|---|---|---|---|---|---|---|---|---|"
   for (si = 1; si <= 3; si++) {
     s = scene_order[si]
-    # budgets in increasing order: rank 1 is the shorter
-    n = nb[s]
-    for (i = 1; i <= n; i++) for (j = i + 1; j <= n; j++) if (budgets[s, j] + 0 < budgets[s, i] + 0) { t = budgets[s, i]; budgets[s, i] = budgets[s, j]; budgets[s, j] = t }
-    for (r = 1; r <= n; r++) {
-      b = budgets[s, r]
+    sort_budgets(s)  # rank 1 is the shorter budget
+    for (r = 1; r <= nbudgets[s]; r++) {
+      b = budget_list[s, r]
       for (mi = 1; mi <= 4; mi++) {
         m = method_order[mi]; k = s SUBSEP b SUBSEP m
         if (!cnt[k]) continue
@@ -106,22 +113,20 @@ END {
 }' "$shares" > "$dir/table1.md"
 
 # Equal-time errors: each seed's last row (the image at the budget).
-awk -F, '
+awk -F, "$awk_common"'
 NR == 1 { next }
 {
   run = $1 SUBSEP $2 SUBSEP $3 SUBSEP $4
   if (!(run in last_it) || $5 + 0 >= last_it[run]) { last_it[run] = $5 + 0; last_rmse[run] = $8; last_rel[run] = $9; last_t[run] = $7 }
 }
 END {
-  split("door darkroom cornell", scene_order, " ")
-  split("ups rapt ours-paper ours-mh", method_order, " ")
   for (run in last_it) {
     split(run, p, SUBSEP); k = p[1] SUBSEP p[2] SUBSEP p[3]
     n[k]++; r = last_rmse[run] + 0; q = last_rel[run] + 0
     sr[k] += r; sq[k] += q; st[k] += last_t[run]
     if (!(k in rlo) || r < rlo[k]) rlo[k] = r; if (!(k in rhi) || r > rhi[k]) rhi[k] = r
     if (!(k in qlo) || q < qlo[k]) qlo[k] = q; if (!(k in qhi) || q > qhi[k]) qhi[k] = q
-    if (!((p[1], p[2]) in bseen)) { bseen[p[1], p[2]] = 1; nb[p[1]]++; bl[p[1], nb[p[1]]] = p[2] }
+    add_budget(p[1], p[2])
   }
   print "# Equal-time errors"
   print ""
@@ -133,9 +138,9 @@ END {
   print "|---|---|---|---|---|---|---|---|---|"
   for (si = 1; si <= 3; si++) {
     s = scene_order[si]
-    for (i = 1; i <= nb[s]; i++) for (j = i + 1; j <= nb[s]; j++) if (bl[s, j] + 0 < bl[s, i] + 0) { t = bl[s, i]; bl[s, i] = bl[s, j]; bl[s, j] = t }
-    for (bi = 1; bi <= nb[s]; bi++) {
-      b = bl[s, bi]; ku = s SUBSEP b SUBSEP "ups"
+    sort_budgets(s)
+    for (bi = 1; bi <= nbudgets[s]; bi++) {
+      b = budget_list[s, bi]; ku = s SUBSEP b SUBSEP "ups"
       for (mi = 1; mi <= 4; mi++) {
         m = method_order[mi]; k = s SUBSEP b SUBSEP m
         if (!n[k]) continue
@@ -197,7 +202,7 @@ END {
 # checkpoints around it, and is "< t1" when the first checkpoint is already
 # below. A level that some seed never reaches is "not reached" with the
 # count of seeds that did.
-awk -F, '
+awk -F, "$awk_common"'
 NR == 1 { next }
 {
   s = $1; b = $2 + 0
@@ -205,8 +210,6 @@ NR == 1 { next }
   row[++nr] = $0
 }
 END {
-  split("door darkroom cornell", scene_order, " ")
-  split("ups rapt ours-paper ours-mh", method_order, " ")
   nl = split("3 2 1.5 1 0.75 0.5", mult, " ")
   for (i = 1; i <= nr; i++) {
     split(row[i], f, ",")
@@ -286,7 +289,7 @@ tail -n +2 "$manifest" | while IFS=$'\t' read -r scene budget method seed _w _h 
   done
   echo "$line" >> "$cost"
 done
-awk -F, '
+awk -F, "$awk_common"'
 function num(x) { return (x == "nan" || x == "") ? 0 : x + 0 }
 NR == 1 { next }
 {
@@ -295,11 +298,9 @@ NR == 1 { next }
   cp = num($10); muts[k] += num($12); chain[k] += cp
   news = (cp > 0) ? num($12) * num($13) + num($14) + ($6 - cp) : $6   # chain: accepted proposals, plus the UPS preprocessing paths
   nw[k] += news
-  if (!(($1, $2) in bseen)) { bseen[$1, $2] = 1; nb[$1]++; bl[$1, nb[$1]] = $2 }
+  add_budget($1, $2)
 }
 END {
-  split("door darkroom cornell", scene_order, " ")
-  split("ups rapt ours-paper ours-mh", method_order, " ")
   print "# Where the time goes"
   print ""
   print "Means over seeds. \"paths/s\": photon paths recorded per second of photon pass"
@@ -314,9 +315,9 @@ END {
   print "|---|---|---|---|---|---|---|---|---|"
   for (si = 1; si <= 3; si++) {
     s = scene_order[si]
-    for (i = 1; i <= nb[s]; i++) for (j = i + 1; j <= nb[s]; j++) if (bl[s, j] + 0 < bl[s, i] + 0) { t = bl[s, i]; bl[s, i] = bl[s, j]; bl[s, j] = t }
-    for (bi = 1; bi <= nb[s]; bi++) {
-      b = bl[s, bi]
+    sort_budgets(s)
+    for (bi = 1; bi <= nbudgets[s]; bi++) {
+      b = budget_list[s, bi]
       for (mi = 1; mi <= 4; mi++) {
         m = method_order[mi]; k = s SUBSEP b SUBSEP m
         if (!n[k]) continue
