@@ -58,5 +58,4 @@ num() { awk -v k="\"$2\":" '$1 == k && $2 !~ /^"/ { v = $2; sub(/,$/, "", v); pr
       'BEGIN { printf "| %s | %d | %.4g | %.2f | %.4g | %.1f %% | %.1f %% |\n", m, it, r, r / u, mean, 100 * vis, 100 * rv }'
   done
 } > "$OUT/results.md"
-rm -f "$OUT"/*.exr.tmp
 cat "$OUT/results.md"
