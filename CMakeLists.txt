@@ -66,6 +66,10 @@ add_test(NAME CornellReference32
           --max-depth 16 --seed 99 --quiet --out ${CMAKE_BINARY_DIR}/test-data/cornell_pt_32.exr)
 set_tests_properties(CornellReference32 PROPERTIES FIXTURES_SETUP cornell_reference)
 
+# Tools for the tests' scripts (tests/pixel_hashes.sh): never run by ctest.
+add_executable(pixel_hash tests/tools/pixel_hash.cpp)
+target_link_libraries(pixel_hash PRIVATE photonshoot_core)
+
 # Benchmarks (make bench): built here, never run by ctest.
 file(GLOB PHOTONSHOOT_BENCHES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/bench/bench_*.cpp)
 foreach(bench_source ${PHOTONSHOOT_BENCHES})
