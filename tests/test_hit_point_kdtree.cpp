@@ -2,7 +2,7 @@
 // points must be exactly the set a loop over all points finds, on random
 // inputs and on the degenerate ones (empty, single, coincident, radius 0,
 // points exactly on the radius).
-#include "sppm/hit_point_kdtree.h"
+#include "hitpoints/hit_point_kdtree.h"
 
 #include <gtest/gtest.h>
 

@@ -14,10 +14,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "hitpoints/hit_point.h"
 #include "maps/pixel_map.h"
 #include "maps/scale_map.h"
 #include "paper/sppm_equations.h"
-#include "sppm/hit_point.h"
 
 namespace ps {
 

@@ -3,8 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "hitpoints/hit_point_kdtree.h"
 #include "paper/importance_equations.h"
-#include "sppm/hit_point_kdtree.h"
 
 namespace ps {
 

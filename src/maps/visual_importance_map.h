@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "hitpoints/hit_point.h"
 #include "maps/pixel_map.h"
-#include "sppm/hit_point.h"
 
 namespace ps {
 

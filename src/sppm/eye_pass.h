@@ -7,8 +7,8 @@
 
 #include <vector>
 
+#include "hitpoints/hit_point.h"
 #include "render/render_context.h"
-#include "sppm/hit_point.h"
 
 namespace ps {
 

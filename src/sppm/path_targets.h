@@ -6,8 +6,8 @@
 
 #include <vector>
 
-#include "sppm/hit_point.h"
-#include "sppm/hit_point_kdtree.h"
+#include "hitpoints/hit_point.h"
+#include "hitpoints/hit_point_kdtree.h"
 #include "sppm/photon_path.h"
 
 namespace ps {

@@ -7,9 +7,9 @@
 
 #include <vector>
 
+#include "hitpoints/hit_point.h"
+#include "hitpoints/hit_point_kdtree.h"
 #include "scene/scene.h"
-#include "sppm/hit_point.h"
-#include "sppm/hit_point_kdtree.h"
 #include "sppm/photon_path.h"
 
 namespace ps {

@@ -1,7 +1,7 @@
 // Stochastic progressive photon mapping (Section 3), one iteration at a
 // time, as the paper's phases (pbrt's shape, style.md):
 //   1. eye pass: hit points, emission seen directly      (sppm/eye_pass)
-//   2. kd-tree over the hit points with their radii      (sppm/hit_point_kdtree)
+//   2. kd-tree over the hit points with their radii      (hitpoints/hit_point_kdtree)
 //   3. photon pass: trace paths, record their photons    (sppm/photon_path, photon_gather)
 //   4. statistics update, Eq. (1), (2) or (13), (4)      (paper/sppm_equations)
 // Phase 3 shoots photons one of three ways (--method): uniform (UPS,
@@ -17,12 +17,12 @@
 
 #include <memory>
 
+#include "hitpoints/hit_point_kdtree.h"
 #include "image/image.h"
 #include "maps/importance_maps.h"
 #include "paper/sppm_equations.h"
 #include "render/render_context.h"
 #include "sppm/eye_pass.h"
-#include "sppm/hit_point_kdtree.h"
 #include "sppm/photon_gather.h"
 #include "sppm/metropolis_shooter.h"
 #include "sppm/photon_path.h"

@@ -1,4 +1,4 @@
-#include "sppm/hit_point_kdtree.h"
+#include "hitpoints/hit_point_kdtree.h"
 
 #include <algorithm>
 #include <cmath>
