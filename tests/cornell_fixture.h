@@ -16,7 +16,7 @@ constexpr int kCornellSize = 32;
 
 struct Cornell {
   Scene scene = read_gltf(source_path("scenes/cornell.gltf"));
-  Bvh bvh{scene};
+  Bvh bvh{scene.triangles, scene.degenerate};
   EmitterTable emitters = build_emitter_table(scene);
   RenderContext ctx{scene, bvh, emitters, scene.cameras[0], kCornellSize, kCornellSize};
 };

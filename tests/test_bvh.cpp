@@ -52,7 +52,7 @@ struct Comparison {
 // Random rays from around the scene in random directions; one in ten gets a
 // random finite [tmin, tmax]. Everything the two queries return must agree.
 Comparison compare_with_brute_force(const Scene& scene, int rays, uint64_t seed) {
-  Bvh bvh(scene);
+  Bvh bvh(scene.triangles, scene.degenerate);
   Aabb b = scene_bounds(scene);
   Vec3 margin = b.extent() * Real(0.2);
   Rng rng(seed);
@@ -68,9 +68,9 @@ Comparison compare_with_brute_force(const Scene& scene, int rays, uint64_t seed)
     }
     Hit h_bvh, h_brute;
     bool f_bvh = bvh.intersect(ray, &h_bvh);
-    bool f_brute = intersect_brute_force(scene, ray, &h_brute);
+    bool f_brute = intersect_brute_force(scene.triangles, scene.degenerate, ray, &h_brute);
     bool o_bvh = bvh.occluded(ray);
-    bool o_brute = occluded_brute_force(scene, ray);
+    bool o_brute = occluded_brute_force(scene.triangles, scene.degenerate, ray);
     bool same = f_bvh == f_brute && o_bvh == f_bvh && o_brute == f_brute;
     if (same && f_bvh) {
       same = h_bvh.triangle == h_brute.triangle && bits(h_bvh.t) == bits(h_brute.t) &&
@@ -209,7 +209,7 @@ TEST(Bvh, MatchesBruteForceWithDegenerateTriangles) {
   size_t flagged = 0;
   for (uint8_t d : s.degenerate) flagged += d;
   ASSERT_EQ(flagged, 100u);
-  Bvh bvh(s);
+  Bvh bvh(s.triangles, s.degenerate);
   EXPECT_EQ(bvh.triangle_count(), s.triangles.size() - flagged);
   Comparison c = compare_with_brute_force(s, 10000, 104);
   EXPECT_EQ(c.mismatches, 0) << c.first_mismatch;
@@ -226,7 +226,7 @@ TEST(Bvh, DegenerateTrianglesAreNeverHitAndKeepTheNumbering) {
   // Not flagged, but its normal underflows in float: left out too.
   add_triangle(&s, {0, 0, 2}, {1e-30f, 0, 2}, {0, 1e-30f, 2});
   s.degenerate[2] = 0;
-  Bvh bvh(s);
+  Bvh bvh(s.triangles, s.degenerate);
   EXPECT_EQ(bvh.triangle_count(), 1u);
   Ray up;
   up.o = Vec3(0.1f, 0.1f, -1);
@@ -235,13 +235,13 @@ TEST(Bvh, DegenerateTrianglesAreNeverHitAndKeepTheNumbering) {
   ASSERT_TRUE(bvh.intersect(up, &h));
   EXPECT_EQ(h.triangle, 1);
   EXPECT_EQ(h.t, 2.0f);
-  ASSERT_TRUE(intersect_brute_force(s, up, &h));
+  ASSERT_TRUE(intersect_brute_force(s.triangles, s.degenerate, up, &h));
   EXPECT_EQ(h.triangle, 1);
 }
 
 TEST(Bvh, EmptySceneMisses) {
   Scene s;
-  Bvh bvh(s);
+  Bvh bvh(s.triangles, s.degenerate);
   EXPECT_EQ(bvh.node_count(), 0u);
   EXPECT_EQ(bvh.triangle_count(), 0u);
   Comparison c = compare_with_brute_force(s, 1000, 105);
@@ -255,7 +255,7 @@ TEST(Bvh, EmptySceneMisses) {
   // All triangles degenerate: the same empty tree.
   Scene only_degenerate;
   add_triangle(&only_degenerate, {0, 0, 0}, {1, 1, 1}, {2, 2, 2});
-  EXPECT_EQ(Bvh(only_degenerate).node_count(), 0u);
+  EXPECT_EQ(Bvh(only_degenerate.triangles, only_degenerate.degenerate).node_count(), 0u);
 }
 
 TEST(Bvh, TiesGoToTheLowerTriangleNumber) {
@@ -264,7 +264,7 @@ TEST(Bvh, TiesGoToTheLowerTriangleNumber) {
   Scene s;
   add_triangle(&s, {5, 5, 5}, {6, 5, 5}, {5, 6, 5});  // elsewhere: number 0
   for (int i = 0; i < 10; ++i) add_triangle(&s, {0, 0, 0}, {1, 0, 0}, {0, 1, 0});
-  Bvh bvh(s);
+  Bvh bvh(s.triangles, s.degenerate);
   ASSERT_GT(bvh.node_count(), 3u);
   Rng rng(6);
   for (int i = 0; i < 200; ++i) {
@@ -275,7 +275,7 @@ TEST(Bvh, TiesGoToTheLowerTriangleNumber) {
     r.d = normalize(target - r.o);
     Hit a, b;
     ASSERT_TRUE(bvh.intersect(r, &a));
-    ASSERT_TRUE(intersect_brute_force(s, r, &b));
+    ASSERT_TRUE(intersect_brute_force(s.triangles, s.degenerate, r, &b));
     EXPECT_EQ(a.triangle, 1);
     EXPECT_EQ(b.triangle, 1);
   }
@@ -285,7 +285,7 @@ TEST(Bvh, TreeIsWellFormed) {
   Scene s = test::make_triangle_soup(2000, Real(0.05), 2);
   std::vector<uint32_t> numbers;
   for (uint32_t i = 0; i < s.triangles.size(); ++i) numbers.push_back(i);
-  BvhTree tree = build_bvh(s, numbers);
+  BvhTree tree = build_bvh(s.triangles, numbers);
   std::vector<int> seen(s.triangles.size(), 0);
   for (size_t i = 0; i < tree.nodes.size(); ++i) {
     const BvhNode& n = tree.nodes[i];
@@ -324,11 +324,11 @@ TEST(Bvh, DepthStaysWithinTheStackOnPathologicalInput) {
   }
   std::vector<uint32_t> numbers;
   for (uint32_t i = 0; i < s.triangles.size(); ++i) numbers.push_back(i);
-  int depth = bvh_depth(build_bvh(s, numbers).nodes);
+  int depth = bvh_depth(build_bvh(s.triangles, numbers).nodes);
   EXPECT_LE(depth, kBvhStackSize);
   EXPECT_GT(depth, 20);  // the input is pathological indeed
   // Rays along +x through every triangle, and back.
-  Bvh bvh(s);
+  Bvh bvh(s.triangles, s.degenerate);
   for (Real y : {0.1f, 0.3f}) {
     Ray r;
     r.o = Vec3(0.5f, y, 0.2f);
@@ -347,7 +347,7 @@ TEST(Bvh, DepthStaysWithinTheStackOnPathologicalInput) {
 
 TEST(Bvh, MovedBvhStillAnswers) {
   Scene s = test::scene_of(test::make_box_mesh({0, 0, 0}, {1, 1, 1}));
-  Bvh a(s);
+  Bvh a(s.triangles, s.degenerate);
   Bvh b(std::move(a));
   Ray r;
   r.o = Vec3(0.5f, 0.5f, 0.5f);
@@ -355,7 +355,7 @@ TEST(Bvh, MovedBvhStillAnswers) {
   Hit h;
   EXPECT_TRUE(b.intersect(r, &h));
   EXPECT_EQ(h.t, 0.5f);
-  Bvh c(Scene{});
+  Bvh c({}, {});
   c = std::move(b);
   EXPECT_TRUE(c.occluded(r));
 }
@@ -368,7 +368,7 @@ TEST(Bvh, MovedBvhStillAnswers) {
 int slipped_rays(const Mesh& m, const Vec3& inside_lo, const Vec3& inside_hi, Real outside_distance, int rays,
                  uint64_t seed) {
   Scene s = test::scene_of(m);
-  Bvh bvh(s);
+  Bvh bvh(s.triangles, s.degenerate);
   Rng rng(seed);
   int slipped = 0;
   for (int i = 0; i < rays; ++i) {
@@ -383,7 +383,8 @@ int slipped_rays(const Mesh& m, const Vec3& inside_lo, const Vec3& inside_hi, Re
     r.d = (target - r.o) / distance;
     Hit h, brute;
     bool bvh_ok = bvh.intersect(r, &h) && std::abs(h.t - distance) <= 1e-4f * distance;
-    bool brute_ok = intersect_brute_force(s, r, &brute) && std::abs(brute.t - distance) <= 1e-4f * distance;
+    bool brute_ok = intersect_brute_force(s.triangles, s.degenerate, r, &brute) &&
+                    std::abs(brute.t - distance) <= 1e-4f * distance;
     if (!bvh_ok || !brute_ok) ++slipped;
   }
   return slipped;

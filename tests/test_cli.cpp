@@ -214,7 +214,7 @@ TEST(Cli, TraceRaysMatchesBruteForceAndRefusesABrokenRaysFile) {
   int mismatches = 0, found = 0;
   for (size_t i = 0; i < rays.size(); ++i) {
     Hit h;
-    bool hit = intersect_brute_force(scene, rays[i], &h);
+    bool hit = intersect_brute_force(scene.triangles, scene.degenerate, rays[i], &h);
     found += hit;
     mismatches += hit ? (hits[i].triangle != h.triangle || hits[i].t != h.t) : (hits[i].triangle != -1 || !std::isinf(hits[i].t));
   }

@@ -35,7 +35,7 @@ struct LoadedScene {
   RenderContext ctx;
   LoadedScene(const std::string& name, int width, int height)
       : scene(read_gltf(std::string(PHOTONSHOOT_SOURCE_DIR) + "/scenes/" + name + ".gltf")),
-        bvh(scene),
+        bvh(scene.triangles, scene.degenerate),
         emitters(build_emitter_table(scene)),
         ctx{scene, bvh, emitters, scene.cameras[0], width, height} {}
 };

@@ -89,7 +89,7 @@ TEST(MetropolisMethods, NoVisiblePathStopsWithAnErrorNamingTheScene) {
   testing::add_room(scene, Vec3(3, 0, 0), Vec3(4, 1, 1), wall);
   testing::add_quad(scene, Vec3(3.3f, 0.99f, 0.3f), Vec3(3.7f, 0.99f, 0.3f), Vec3(3.7f, 0.99f, 0.7f), Vec3(3.3f, 0.99f, 0.7f), lamp);
   Camera cam = testing::look_at(Vec3(0.5f, 0.5f, 0.1f), Vec3(0.5f, 0.5f, 1), Vec3(0, 1, 0), 60);
-  Bvh bvh(scene);
+  Bvh bvh(scene.triangles, scene.degenerate);
   EmitterTable emitters = build_emitter_table(scene);
   RenderContext ctx{scene, bvh, emitters, cam, 8, 8};
   for (PhotonShooting method : {PhotonShooting::rapt, PhotonShooting::ours}) {

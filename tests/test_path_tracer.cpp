@@ -23,7 +23,7 @@ struct Rendered {
 };
 
 Rendered render(const Scene& scene, const Camera& cam, int size, int spp, uint64_t seed = 7, int max_depth = 64) {
-  Bvh bvh(scene);
+  Bvh bvh(scene.triangles, scene.degenerate);
   EmitterTable emitters = build_emitter_table(scene);
   RenderContext ctx{scene, bvh, emitters, cam, size, size};
   PathTracerSettings s;

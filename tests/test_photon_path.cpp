@@ -35,7 +35,7 @@ void make_room(World& w) {
   add_quad(w.scene, Vec3(-0.25f, 1.99f, -0.25f), Vec3(0.25f, 1.99f, -0.25f), Vec3(0.25f, 1.99f, 0.25f),
            Vec3(-0.25f, 1.99f, 0.25f), lamp);
   w.camera = look_at(Vec3(0, 1, -0.9f), Vec3(0, 1, 1), Vec3(0, 1, 0), 60);
-  w.bvh = new Bvh(w.scene);
+  w.bvh = new Bvh(w.scene.triangles, w.scene.degenerate);
   w.emitters = build_emitter_table(w.scene);
 }
 
@@ -125,7 +125,7 @@ TEST(PhotonPath, DoubleSidedEmitterSendsHalfThePathsEachWayWithBothSidesFlux) {
   uint32_t l = testing::add_material(w.scene, lamp);
   add_room(w.scene, Vec3(-1, 0, -1), Vec3(1, 2, 1), wall);
   add_quad(w.scene, Vec3(-0.25f, 1, -0.25f), Vec3(0.25f, 1, -0.25f), Vec3(0.25f, 1, 0.25f), Vec3(-0.25f, 1, 0.25f), l);
-  w.bvh = new Bvh(w.scene);
+  w.bvh = new Bvh(w.scene.triangles, w.scene.degenerate);
   w.emitters = build_emitter_table(w.scene);
   RenderContext ctx = w.context(4, 4);
   Rng rng(21);
@@ -151,7 +151,7 @@ TEST(EyePass, HitPointsSitOnDiffuseSurfacesAndMirrorWeighsThem) {
   add_quad(scene, Vec3(-10, 3, -10), Vec3(10, 3, -10), Vec3(10, 3, 10), Vec3(-10, 3, 10), wall);  // ceiling, faces down
   add_quad(scene, Vec3(-10, -3, -10), Vec3(-10, -3, 10), Vec3(10, -3, 10), Vec3(10, -3, -10), lamp);  // floor lamp, faces up
   Camera cam = look_at(Vec3(0, 0, -3), Vec3(0, 0, 0), Vec3(0, 1, 0), 10);
-  Bvh bvh(scene);
+  Bvh bvh(scene.triangles, scene.degenerate);
   EmitterTable emitters = build_emitter_table(scene);
   RenderContext ctx{scene, bvh, emitters, cam, 6, 6};
   EyePass pass = trace_eye_pass(ctx, 1, 1, 8);

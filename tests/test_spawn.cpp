@@ -7,7 +7,7 @@
 
 #include "geometry/bvh.h"
 #include "geometry/spawn.h"
-#include "geometry/triangle_intersect.h"
+#include "geometry/triangle_sampling.h"
 #include "math/rng.h"
 #include "math/sampling.h"
 #include "synthetic_scenes.h"
@@ -87,7 +87,7 @@ TEST(Spawn, SpawnRayToTheSamePointIsAnEmptyRay) {
   EXPECT_TRUE(is_finite(r.d));
   EXPECT_EQ(r.tmax, 0.0f);
   Scene s = test::scene_of(test::make_box_mesh({0, 0, 0}, {2, 2, 2}));
-  EXPECT_FALSE(Bvh(s).occluded(r));
+  EXPECT_FALSE(Bvh(s.triangles, s.degenerate).occluded(r));
 }
 
 struct Config {
@@ -118,7 +118,7 @@ TEST(Spawn, SpawnedRaysNeverHitTheirOwnTriangle) {
   for (const Config& config : kConfigs) {
     Mesh m = config_mesh(config);
     Scene s = test::scene_of(m);
-    Bvh bvh(s);
+    Bvh bvh(s.triangles, s.degenerate);
     Vec3 center;
     for (const Vec3& v : m.vertices) center += v / Real(m.vertices.size());
     Rng rng(42);
@@ -161,7 +161,7 @@ TEST(Spawn, ShadowRaysBetweenFacingTrianglesAreNotOccludedByTheirEnds) {
   // only candidates for occluders are the two end triangles.
   for (const Config& config : kConfigs) {
     Scene s = test::scene_of(config_mesh(config));
-    Bvh bvh(s);
+    Bvh bvh(s.triangles, s.degenerate);
     bool box = std::string(config.mesh) == "box";
     Rng rng(43);
     int occluded = 0, tested = 0;
@@ -189,8 +189,8 @@ TEST(Spawn, ShadowRayToAPointBehindAWallIsOccluded) {
   from.p = Vec3(0, 0, 0);
   from.ng = Vec3(0, 0, 1);
   Ray r = spawn_ray_to(from, Vec3(0, 0, 2), Vec3(), Vec3(0, 0, -1));
-  EXPECT_TRUE(Bvh(s).occluded(r));
-  EXPECT_TRUE(occluded_brute_force(s, r));
+  EXPECT_TRUE(Bvh(s.triangles, s.degenerate).occluded(r));
+  EXPECT_TRUE(occluded_brute_force(s.triangles, s.degenerate, r));
 }
 
 }  // namespace

@@ -73,7 +73,7 @@ Rgb image_mean(const Image& im) {
 // a double cosine, a wrong pi and a wrong emitted flux.
 TEST(Sppm, LitPlaneRadianceMatchesClosedFormUnderBothRadiusRules) {
   LitPlane lp;
-  Bvh bvh(lp.scene);
+  Bvh bvh(lp.scene.triangles, lp.scene.degenerate);
   EmitterTable emitters = build_emitter_table(lp.scene);
   const int size = 32;
   RenderContext ctx{lp.scene, bvh, emitters, lp.camera, size, size};
@@ -101,7 +101,7 @@ TEST(Sppm, LitPlaneRadianceMatchesClosedFormUnderBothRadiusRules) {
 
 TEST(Sppm, RadiusFollowsEq13ClosedFormAndStartsAtFourPixelFootprints) {
   LitPlane lp;
-  Bvh bvh(lp.scene);
+  Bvh bvh(lp.scene.triangles, lp.scene.degenerate);
   EmitterTable emitters = build_emitter_table(lp.scene);
   RenderContext ctx{lp.scene, bvh, emitters, lp.camera, 16, 16};
   SppmSettings s;
@@ -119,7 +119,7 @@ TEST(Sppm, RadiusFollowsEq13ClosedFormAndStartsAtFourPixelFootprints) {
 
 TEST(Sppm, SameSeedGivesBitIdenticalImage) {
   LitPlane lp;
-  Bvh bvh(lp.scene);
+  Bvh bvh(lp.scene.triangles, lp.scene.degenerate);
   EmitterTable emitters = build_emitter_table(lp.scene);
   RenderContext ctx{lp.scene, bvh, emitters, lp.camera, 12, 12};
   auto render = [&](uint64_t seed) {

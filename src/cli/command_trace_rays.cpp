@@ -20,11 +20,14 @@ int run_trace_rays(const Args& args) {
   for (const std::string& w : scene.warnings) std::fprintf(stderr, "%s: warning: %s\n", args.positional[0].c_str(), w.c_str());
   std::vector<Ray> rays = read_rays(args.positional[1]);
   Timer build_timer;
-  Bvh bvh(scene);
+  Bvh bvh(scene.triangles, scene.degenerate);
   double build_seconds = build_timer.seconds();
-  std::vector<HitRecord> hits;
+  std::vector<Hit> hits;
   TraceStats stats = trace_batch(bvh, rays, &hits);
-  write_hits(args.positional[2], hits);
+  std::vector<HitRecord> records;
+  records.reserve(hits.size());
+  for (const Hit& hit : hits) records.push_back(to_record(hit, hit.found()));
+  write_hits(args.positional[2], records);
   double mrays = stats.trace_seconds > 0 ? double(stats.rays) / stats.trace_seconds * 1e-6 : 0.0;
   std::printf("rays: %zu\nhits: %zu\nbuild_seconds: %.6f\ntrace_seconds: %.6f\nmrays_per_second: %.3f\n", stats.rays,
               stats.hits, build_seconds, stats.trace_seconds, mrays);

@@ -3,12 +3,10 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <memory>
 #include <string>
 #include <utility>
 
 #include "geometry/aabb.h"
-#include "geometry/bvh_build.h"
 #include "geometry/triangle_intersect.h"
 #include "util/error.h"
 
@@ -30,104 +28,87 @@ constexpr Real kPruneMargin = Real(0x1p-10);
 
 namespace {
 
-bool traceable(const Scene& scene, size_t t) {
-  bool flagged = t < scene.degenerate.size() && scene.degenerate[t] != 0;
-  return !flagged && has_unit_normal(scene.triangles[t]);
+bool traceable(const std::vector<Triangle>& triangles, const std::vector<uint8_t>& degenerate, size_t t) {
+  bool flagged = t < degenerate.size() && degenerate[t] != 0;
+  return !flagged && has_unit_normal(triangles[t]);
 }
 
 bool closer(const TriangleHit& h, int32_t number, const TriangleHit& best, int32_t best_number) {
   return best_number < 0 || h.t < best.t || (h.t == best.t && number < best_number);
 }
 
-}  // namespace
-
-struct Bvh::Impl {
-  std::vector<BvhNode> nodes;
-  std::vector<Triangle> triangles;  // vertex positions in tree order
-  std::vector<int32_t> numbers;     // their scene triangle numbers
-
-  // Visits the leaves whose boxes the ray's [tmin, tmax] overlaps, nearer
-  // child first; `tmax` may shrink during the walk (it is re-read at every
-  // node). visit_leaf(first, count) returns true to stop.
-  template <class VisitLeaf>
-  void traverse(const Ray& ray, const Real& tmax, VisitLeaf visit_leaf) const {
-    if (nodes.empty()) return;
-    SlabRay slab(ray);
-    Real prune_tmin = ray.tmin - std::abs(ray.tmin) * kPruneMargin;
-    uint32_t stack[kBvhStackSize];
-    int size = 0;
-    uint32_t current = 0;
-    for (;;) {
-      const BvhNode& node = nodes[current];
-      if (slab_test(node.bounds, slab, prune_tmin, tmax + tmax * kPruneMargin)) {
-        if (node.count == 0) {
-          // Near child first: on a negative direction the second (upper) child is nearer.
-          bool second_first = slab.is_neg[node.axis] != 0;
-          uint32_t later = second_first ? current + 1 : node.offset;
-          // The deferred child is far away in memory for large scenes: start
-          // loading it now, while the nearer subtree is walked (GCC/Clang).
-          __builtin_prefetch(&nodes[later]);
-          stack[size++] = later;
-          current = second_first ? node.offset : current + 1;
-          continue;
-        }
-        if (visit_leaf(node.offset, node.count)) return;
+// Visits the leaves whose boxes the ray's [tmin, tmax] overlaps, nearer
+// child first; `tmax` may shrink during the walk (it is re-read at every
+// node). visit_leaf(first, count) returns true to stop.
+template <class VisitLeaf>
+void traverse(const std::vector<BvhNode>& nodes, const Ray& ray, const Real& tmax, VisitLeaf visit_leaf) {
+  if (nodes.empty()) return;
+  SlabRay slab(ray);
+  Real prune_tmin = ray.tmin - std::abs(ray.tmin) * kPruneMargin;
+  uint32_t stack[kBvhStackSize];
+  int size = 0;
+  uint32_t current = 0;
+  for (;;) {
+    const BvhNode& node = nodes[current];
+    if (slab_test(node.bounds, slab, prune_tmin, tmax + tmax * kPruneMargin)) {
+      if (node.count == 0) {
+        // Near child first: on a negative direction the second (upper) child is nearer.
+        bool second_first = slab.is_neg[node.axis] != 0;
+        uint32_t later = second_first ? current + 1 : node.offset;
+        // The deferred child is far away in memory for large scenes: start
+        // loading it now, while the nearer subtree is walked (GCC/Clang).
+        __builtin_prefetch(&nodes[later]);
+        stack[size++] = later;
+        current = second_first ? node.offset : current + 1;
+        continue;
       }
-      if (size == 0) return;
-      current = stack[--size];
+      if (visit_leaf(node.offset, node.count)) return;
     }
+    if (size == 0) return;
+    current = stack[--size];
   }
-};
-
-Bvh::Bvh(const Scene& scene) {
-  if (scene.triangles.size() > size_t(std::numeric_limits<int32_t>::max())) {
-    throw InputError(scene.path + ": more triangles than 32-bit triangle numbers can hold");
-  }
-  std::vector<uint32_t> numbers;
-  numbers.reserve(scene.triangles.size());
-  for (size_t t = 0; t < scene.triangles.size(); ++t) {
-    if (traceable(scene, t)) numbers.push_back(uint32_t(t));
-  }
-  BvhTree tree = build_bvh(scene, numbers);
-  // The build bounds the depth (bvh_build.cpp); a violation would overrun the stack.
-  if (bvh_depth(tree.nodes) > kBvhStackSize) {
-    throw RunError(scene.path + ": BVH deeper than its traversal stack");
-  }
-  auto impl = std::make_unique<Impl>();
-  impl->nodes = std::move(tree.nodes);
-  impl->triangles.reserve(tree.triangles.size());
-  impl->numbers.reserve(tree.triangles.size());
-  for (uint32_t number : tree.triangles) {
-    impl->triangles.push_back(scene.triangles[number]);
-    impl->numbers.push_back(int32_t(number));
-  }
-  impl_ = impl.release();
 }
 
-Bvh::~Bvh() { delete impl_; }
+}  // namespace
 
-Bvh::Bvh(Bvh&& other) noexcept : impl_(other.impl_) { other.impl_ = nullptr; }
-
-Bvh& Bvh::operator=(Bvh&& other) noexcept {
-  std::swap(impl_, other.impl_);
-  return *this;
+Bvh::Bvh(const std::vector<Triangle>& triangles, const std::vector<uint8_t>& degenerate) {
+  // The scene reader refuses more (gltf_reader.cpp), naming the file.
+  if (triangles.size() > size_t(std::numeric_limits<int32_t>::max())) {
+    throw RunError("BVH: more triangles than 32-bit triangle numbers can hold");
+  }
+  std::vector<uint32_t> numbers;
+  numbers.reserve(triangles.size());
+  for (size_t t = 0; t < triangles.size(); ++t) {
+    if (traceable(triangles, degenerate, t)) numbers.push_back(uint32_t(t));
+  }
+  BvhTree tree = build_bvh(triangles, numbers);
+  // The build bounds the depth (bvh_build.cpp); a violation would overrun the stack.
+  if (bvh_depth(tree.nodes) > kBvhStackSize) {
+    throw RunError("BVH deeper than its traversal stack");
+  }
+  nodes_ = std::move(tree.nodes);
+  triangles_.reserve(tree.triangles.size());
+  numbers_.reserve(tree.triangles.size());
+  for (uint32_t number : tree.triangles) {
+    triangles_.push_back(triangles[number]);
+    numbers_.push_back(int32_t(number));
+  }
 }
 
 bool Bvh::intersect(const Ray& ray, Hit* hit) const {
   WatertightRay wr;
-  if (impl_ == nullptr || !make_watertight_ray(ray, &wr)) return false;
-  const Impl& bvh = *impl_;
+  if (!make_watertight_ray(ray, &wr)) return false;
   TriangleHit best;
   int32_t best_number = -1;
   uint32_t best_index = 0;
   Real tmax = ray.tmax;
-  bvh.traverse(ray, tmax, [&](uint32_t first, uint32_t count) {
+  traverse(nodes_, ray, tmax, [&](uint32_t first, uint32_t count) {
     for (uint32_t i = first; i < first + count; ++i) {
       TriangleHit h;
-      if (intersect_triangle(wr, ray.tmin, tmax, bvh.triangles[i], &h) &&
-          closer(h, bvh.numbers[i], best, best_number)) {
+      if (intersect_triangle(wr, ray.tmin, tmax, triangles_[i], &h) &&
+          closer(h, numbers_[i], best, best_number)) {
         best = h;
-        best_number = bvh.numbers[i];
+        best_number = numbers_[i];
         best_index = i;
         tmax = h.t;
       }
@@ -135,54 +116,51 @@ bool Bvh::intersect(const Ray& ray, Hit* hit) const {
     return false;
   });
   if (best_number < 0) return false;
-  fill_hit(bvh.triangles[best_index], best_number, best, hit);
+  fill_hit(triangles_[best_index], best_number, best, hit);
   return true;
 }
 
 bool Bvh::occluded(const Ray& ray) const {
   WatertightRay wr;
-  if (impl_ == nullptr || !make_watertight_ray(ray, &wr)) return false;
-  const Impl& bvh = *impl_;
+  if (!make_watertight_ray(ray, &wr)) return false;
   bool found = false;
-  bvh.traverse(ray, ray.tmax, [&](uint32_t first, uint32_t count) {
+  traverse(nodes_, ray, ray.tmax, [&](uint32_t first, uint32_t count) {
     TriangleHit h;
     for (uint32_t i = first; i < first + count; ++i) {
-      if (intersect_triangle(wr, ray.tmin, ray.tmax, bvh.triangles[i], &h)) return found = true;
+      if (intersect_triangle(wr, ray.tmin, ray.tmax, triangles_[i], &h)) return found = true;
     }
     return false;
   });
   return found;
 }
 
-size_t Bvh::node_count() const { return impl_ ? impl_->nodes.size() : 0; }
-
-size_t Bvh::triangle_count() const { return impl_ ? impl_->triangles.size() : 0; }
-
-bool intersect_brute_force(const Scene& scene, const Ray& ray, Hit* hit) {
+bool intersect_brute_force(const std::vector<Triangle>& triangles, const std::vector<uint8_t>& degenerate,
+                           const Ray& ray, Hit* hit) {
   WatertightRay wr;
   if (!make_watertight_ray(ray, &wr)) return false;
   TriangleHit best;
   int32_t best_number = -1;
-  for (size_t t = 0; t < scene.triangles.size(); ++t) {
-    if (!traceable(scene, t)) continue;
+  for (size_t t = 0; t < triangles.size(); ++t) {
+    if (!traceable(triangles, degenerate, t)) continue;
     TriangleHit h;
-    if (intersect_triangle(wr, ray.tmin, ray.tmax, scene.triangles[t], &h) &&
+    if (intersect_triangle(wr, ray.tmin, ray.tmax, triangles[t], &h) &&
         closer(h, int32_t(t), best, best_number)) {
       best = h;
       best_number = int32_t(t);
     }
   }
   if (best_number < 0) return false;
-  fill_hit(scene.triangles[size_t(best_number)], best_number, best, hit);
+  fill_hit(triangles[size_t(best_number)], best_number, best, hit);
   return true;
 }
 
-bool occluded_brute_force(const Scene& scene, const Ray& ray) {
+bool occluded_brute_force(const std::vector<Triangle>& triangles, const std::vector<uint8_t>& degenerate,
+                          const Ray& ray) {
   WatertightRay wr;
   if (!make_watertight_ray(ray, &wr)) return false;
   TriangleHit h;
-  for (size_t t = 0; t < scene.triangles.size(); ++t) {
-    if (traceable(scene, t) && intersect_triangle(wr, ray.tmin, ray.tmax, scene.triangles[t], &h)) return true;
+  for (size_t t = 0; t < triangles.size(); ++t) {
+    if (traceable(triangles, degenerate, t) && intersect_triangle(wr, ray.tmin, ray.tmax, triangles[t], &h)) return true;
   }
   return false;
 }

@@ -141,14 +141,14 @@ class Builder {
 
 }  // namespace
 
-BvhTree build_bvh(const Scene& scene, const std::vector<uint32_t>& numbers) {
+BvhTree build_bvh(const std::vector<Triangle>& triangles, const std::vector<uint32_t>& numbers) {
   BvhTree tree;
   if (numbers.empty()) return tree;
   std::vector<BuildItem> items;
   items.reserve(numbers.size());
   for (uint32_t number : numbers) {
     BuildItem item;
-    for (const Vec3& p : scene.triangles[number].p) item.bounds.grow(p);
+    for (const Vec3& p : triangles[number].p) item.bounds.grow(p);
     item.centroid = item.bounds.center();
     item.number = number;
     items.push_back(item);

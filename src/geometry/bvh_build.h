@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "geometry/aabb.h"
-#include "scene/scene.h"
+#include "geometry/triangle.h"
 
 namespace ps {
 
@@ -27,13 +27,13 @@ constexpr int kBvhStackSize = 64;
 
 struct BvhTree {
   std::vector<BvhNode> nodes;       // empty when there is nothing to trace
-  std::vector<uint32_t> triangles;  // scene triangle numbers in tree order (leaves index this)
+  std::vector<uint32_t> triangles;  // triangle numbers in tree order (leaves index this)
 };
 
-// Builds over the scene triangles listed in `numbers` (each must have a
-// finite, nonzero normal: has_unit_normal). Deterministic: the same input
-// gives the same tree.
-BvhTree build_bvh(const Scene& scene, const std::vector<uint32_t>& numbers);
+// Builds over the triangles listed in `numbers` (indices into `triangles`;
+// each must have a finite, nonzero normal: has_unit_normal). Deterministic:
+// the same input gives the same tree.
+BvhTree build_bvh(const std::vector<Triangle>& triangles, const std::vector<uint32_t>& numbers);
 
 // Depth of the tree (a single leaf is depth 1); the traversal stack needs
 // depth - 1 entries.

@@ -4,15 +4,13 @@
 
 namespace ps {
 
-TraceStats trace_batch(const Bvh& bvh, const std::vector<Ray>& rays, std::vector<HitRecord>* out) {
-  out->assign(rays.size(), HitRecord());
+TraceStats trace_batch(const Bvh& bvh, const std::vector<Ray>& rays, std::vector<Hit>* out) {
+  out->assign(rays.size(), Hit());
   TraceStats stats;
   stats.rays = rays.size();
   auto start = std::chrono::steady_clock::now();
   for (size_t i = 0; i < rays.size(); ++i) {
-    Hit hit;
-    bool found = bvh.intersect(rays[i], &hit);
-    (*out)[i] = to_record(hit, found);
+    bool found = bvh.intersect(rays[i], &(*out)[i]);
     stats.hits += found ? 1 : 0;
   }
   auto stop = std::chrono::steady_clock::now();

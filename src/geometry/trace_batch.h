@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "geometry/bvh.h"
+#include "geometry/hit.h"
 #include "geometry/ray.h"
-#include "io/rays_hits.h"
 
 namespace ps {
 
@@ -17,7 +17,9 @@ struct TraceStats {
   double trace_seconds = 0;  // wall time (steady_clock) of the closest-hit queries
 };
 
-// Closest hit of every ray, in order, into *out (resized to rays.size()).
-TraceStats trace_batch(const Bvh& bvh, const std::vector<Ray>& rays, std::vector<HitRecord>* out);
+// Closest hit of every ray, in order, into *out (resized to rays.size());
+// a miss leaves Hit() (found() false). The .hits file records are made from
+// them in io/rays_hits.h.
+TraceStats trace_batch(const Bvh& bvh, const std::vector<Ray>& rays, std::vector<Hit>* out);
 
 }  // namespace ps

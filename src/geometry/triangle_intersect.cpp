@@ -1,7 +1,5 @@
 #include "geometry/triangle_intersect.h"
 
-#include "math/sampling.h"
-
 namespace ps {
 
 bool make_watertight_ray(const Ray& ray, WatertightRay* out) {
@@ -48,16 +46,6 @@ void fill_hit(const Triangle& tri, int32_t number, const TriangleHit& th, Hit* h
   // Error of the barycentric interpolation (pbrt-v3 section 3.9.4).
   hit->p_error = gamma(7) * (abs(th.b0 * p0) + abs(th.b1 * p1) + abs(th.b2 * p2));
   hit->ng = unit_normal(tri);
-}
-
-Hit sample_point_on_triangle(const Triangle& tri, int32_t number, Real u1, Real u2) {
-  TriangleHit at;
-  sample_uniform_triangle(u1, u2, &at.b0, &at.b1);
-  at.b2 = 1 - at.b0 - at.b1;
-  at.t = 0;
-  Hit hit;
-  fill_hit(tri, number, at, &hit);
-  return hit;
 }
 
 }  // namespace ps

@@ -21,8 +21,8 @@
 
 #include "geometry/hit.h"
 #include "geometry/ray.h"
+#include "geometry/triangle.h"
 #include "math/vec3.h"
-#include "scene/scene.h"
 
 namespace ps {
 
@@ -113,10 +113,5 @@ inline bool intersect_triangle(const WatertightRay& r, Real tmin, Real tmax, con
 // Position, error bound and normal of a hit on triangle `number`, shared
 // by the BVH and the brute-force queries so that both fill the same bits.
 void fill_hit(const Triangle& tri, int32_t number, const TriangleHit& th, Hit* hit);
-
-// A point uniform by area on triangle `number` (barycentrics from u1 u2,
-// math/sampling.h), filled like a ray hit at t = 0: position, error bound
-// and front normal, so rays can be spawned from it (emitters, benchmarks).
-Hit sample_point_on_triangle(const Triangle& tri, int32_t number, Real u1, Real u2);
 
 }  // namespace ps

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "geometry/triangle_intersect.h"
+#include "geometry/triangle_sampling.h"
 #include "math/sampling.h"
 
 namespace ps {

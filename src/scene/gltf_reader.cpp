@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <utility>
 #include <vector>
@@ -218,11 +219,14 @@ void add_primitive(SceneBuilder& b, const tinygltf::Primitive& primitive, const 
   std::vector<Vec3> positions =
       read_positions(b.model, checked_accessor(b, position->second, name + "'s POSITION"), b.path);
   std::vector<uint32_t> corners = primitive_corners(b, primitive, positions.size(), name);
+  // Hits name a triangle by an int32 number (notes/formats.md); the BVH needs them all to fit.
+  if (corners.size() / 3 > size_t(std::numeric_limits<int32_t>::max()) - b.scene.triangles.size())
+    throw gltf_error(b.path, "more triangles than 32-bit triangle numbers can hold");
   uint32_t material = material_slot(b, primitive.material, name);
 
   // glTF section 3.7.2.1: a negative determinant of the world transform makes
   // clockwise the front winding. Swapping two vertices keeps Triangle::p
-  // counter-clockwise on the front side in world space (scene.h).
+  // counter-clockwise on the front side in world space (geometry/triangle.h).
   bool mirrored = determinant(world) < 0;
   for (size_t c = 0; c < corners.size(); c += 3) {
     Triangle t;

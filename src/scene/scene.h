@@ -3,20 +3,15 @@
 // the reader produced. Plain data; the BVH is built beside it (geometry/bvh.h).
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "math/vec3.h"
+#include "geometry/triangle.h"
 #include "scene/camera.h"
 #include "scene/material.h"
 
 namespace ps {
-
-struct Triangle {
-  std::array<Vec3, 3> p;  // world-space vertices, in the file's winding
-};
 
 struct Scene {
   std::string path;                    // the file it was read from
@@ -30,10 +25,5 @@ struct Scene {
 
   const Material& material(int32_t triangle) const { return materials[material_of[size_t(triangle)]]; }
 };
-
-// Unnormalized geometric normal cross(p1 - p0, p2 - p0): its direction is
-// the front side (counter-clockwise winding), its length twice the area.
-inline Vec3 triangle_normal(const Triangle& t) { return cross(t.p[1] - t.p[0], t.p[2] - t.p[0]); }
-inline Real triangle_area(const Triangle& t) { return Real(0.5) * length(triangle_normal(t)); }
 
 }  // namespace ps

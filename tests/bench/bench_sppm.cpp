@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
     const std::string method = argc > 6 ? argv[6] : "ups";
     ps::Scene scene = ps::read_gltf(path);
     ps::check_renderable(scene, 0);
-    ps::Bvh bvh(scene);
+    ps::Bvh bvh(scene.triangles, scene.degenerate);
     ps::EmitterTable emitters = ps::build_emitter_table(scene);
     ps::RenderContext ctx{scene, bvh, emitters, scene.cameras[0], width, height};
     ps::SppmSettings settings;

@@ -21,6 +21,7 @@
 #include "geometry/spawn.h"
 #include "geometry/trace_batch.h"
 #include "geometry/triangle_intersect.h"
+#include "geometry/triangle_sampling.h"
 #include "math/rng.h"
 #include "math/sampling.h"
 #include "scene/camera.h"
@@ -147,12 +148,12 @@ int run(int argc, char** argv) {
   while (!scene.triangles.empty() && scene.triangles.size() < size_t(opt.subdivide_to)) subdivide(&scene);
 
   auto build_start = std::chrono::steady_clock::now();
-  Bvh bvh(scene);
+  Bvh bvh(scene.triangles, scene.degenerate);
   double build_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - build_start).count();
 
   std::vector<Ray> rays = make_rays(scene, size_t(opt.rays));
-  std::vector<HitRecord> hits;
+  std::vector<Hit> hits;
   std::vector<double> mrays;
   size_t hit_count = 0;
   for (long r = 0; r < opt.runs; ++r) {

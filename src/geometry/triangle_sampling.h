@@ -1,0 +1,17 @@
+// Sampling a point on a triangle: the start of a photon path on an emitter
+// (scene/emitters.h) and of the benchmarks' surface rays.
+#pragma once
+
+#include <cstdint>
+
+#include "geometry/hit.h"
+#include "geometry/triangle.h"
+
+namespace ps {
+
+// A point uniform by area on triangle `number` (barycentrics from u1 u2,
+// math/sampling.h), filled like a ray hit at t = 0: position, error bound
+// and front normal, so rays can be spawned from it (emitters, benchmarks).
+Hit sample_point_on_triangle(const Triangle& tri, int32_t number, Real u1, Real u2);
+
+}  // namespace ps
