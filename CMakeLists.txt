@@ -66,6 +66,9 @@ add_test(NAME CornellReference32
           --max-depth 16 --seed 99 --quiet --out ${CMAKE_BINARY_DIR}/test-data/cornell_pt_32.exr)
 set_tests_properties(CornellReference32 PROPERTIES FIXTURES_SETUP cornell_reference)
 
+# Every #include of src/ runs down the layers of notes/design.md ("Layers").
+add_test(NAME IncludeOrder COMMAND bash ${CMAKE_SOURCE_DIR}/tests/include_order.sh ${CMAKE_SOURCE_DIR})
+
 # Tools for the tests' scripts (tests/pixel_hashes.sh): never run by ctest.
 add_executable(pixel_hash tests/tools/pixel_hash.cpp)
 target_link_libraries(pixel_hash PRIVATE photonshoot_core)
