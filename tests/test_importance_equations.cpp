@@ -1,5 +1,6 @@
-// The map equations (6)-(10) and the steps between them against hand-computed
-// values, their degenerate cases and their parameter errors.
+// The map equations (6)-(10), the eye path throughput estimate of (7) and
+// the steps between them against hand-computed values, their degenerate
+// cases and their parameter errors.
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -38,6 +39,46 @@ TEST(ImportanceEquations, Eq6RejectsNegativeOrNonFiniteInputs) {
   EXPECT_THROW(hit_point_importance(Rgb(-0.1, 1, 1)), std::invalid_argument);
   EXPECT_THROW(hit_point_importance(Rgb(1, kNan, 1)), std::invalid_argument);
   EXPECT_THROW(hit_point_importance(Rgb(1, 1, kInf)), std::invalid_argument);
+}
+
+// ---- Eq. (7): the eye path's throughput T, as the eye pass estimates it ----
+
+void expect_rgb_eq(const Rgb& got, const Rgb& want) {
+  EXPECT_EQ(got.r, want.r);
+  EXPECT_EQ(got.g, want.g);
+  EXPECT_EQ(got.b, want.b);
+}
+
+// T = 1 times each bounce's f_r |cos| / pdf, per channel: a mirror of
+// reflectance (0.5, 0.75, 1), then a glass transmission weight 0.25.
+TEST(ImportanceEquations, Eq7ThroughputIsTheProductOfTheBounceWeights) {
+  Rgb T = eye_path_throughput_scattered(Rgb(1), Rgb(0.5, 0.75, 1));
+  expect_rgb_eq(T, Rgb(0.5, 0.75, 1));
+  T = eye_path_throughput_scattered(T, Rgb(0.25));
+  expect_rgb_eq(T, Rgb(0.125, 0.1875, 0.25));
+  // A channel the surface absorbs stays 0 whatever follows.
+  expect_rgb_eq(eye_path_throughput_scattered(Rgb(0, 1, 1), Rgb(8)), Rgb(0, 8, 8));
+}
+
+// Surviving a roulette of probability q divides T by q, so the expected
+// throughput q * T / q + (1 - q) * 0 stays T; q = 1 leaves T as it is.
+TEST(ImportanceEquations, Eq7RouletteSurvivorCarriesThroughputOverQ) {
+  expect_rgb_eq(eye_path_throughput_survived(Rgb(0.125, 0.25, 0.5), 0.5), Rgb(0.25, 0.5, 1));
+  expect_rgb_eq(eye_path_throughput_survived(Rgb(0.3, 0.6, 0.9), 1.0), Rgb(0.3, 0.6, 0.9));
+  const double q = 0.25;
+  const Rgb T(0.75, 1.5, 3);
+  expect_rgb_eq(eye_path_throughput_survived(T, q) * q, T);
+  // q just above 0: a path kept with a tiny probability carries a huge T.
+  EXPECT_EQ(eye_path_throughput_survived(Rgb(1), 1.0 / 1024).r, 1024);
+}
+
+TEST(ImportanceEquations, Eq7RejectsBadProbabilitiesAndThroughputs) {
+  for (double q : {0.0, -0.5, 1.5, kNan, kInf})
+    EXPECT_THROW(eye_path_throughput_survived(Rgb(1), q), std::invalid_argument) << q;
+  EXPECT_THROW(eye_path_throughput_survived(Rgb(-1, 1, 1), 0.5), std::invalid_argument);
+  EXPECT_THROW(eye_path_throughput_scattered(Rgb(1), Rgb(1, -0.5, 1)), std::invalid_argument);
+  EXPECT_THROW(eye_path_throughput_scattered(Rgb(1), Rgb(1, 1, kNan)), std::invalid_argument);
+  EXPECT_THROW(eye_path_throughput_scattered(Rgb(kInf, 1, 1), Rgb(1)), std::invalid_argument);
 }
 
 // ---- Eq. (8): importance density ----

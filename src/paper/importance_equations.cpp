@@ -12,6 +12,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 bool finite_non_negative(double x) { return x >= 0 && std::isfinite(x); }
+bool finite_non_negative(const Rgb& c) {
+  return finite_non_negative(c.r) && finite_non_negative(c.g) && finite_non_negative(c.b);
+}
 
 [[noreturn]] void fail(const char* equation, const std::string& what) {
   throw std::invalid_argument(std::string(equation) + ": " + what);
@@ -19,10 +22,21 @@ bool finite_non_negative(double x) { return x >= 0 && std::isfinite(x); }
 
 }  // namespace
 
+Rgb eye_path_throughput_scattered(const Rgb& T, const Rgb& scattering_weight) {
+  if (!finite_non_negative(T) || !finite_non_negative(scattering_weight))
+    fail("Eq. (7)", "the eye path throughput and the scattering weight must be finite and >= 0");
+  return T * scattering_weight;  // Eq. (7): one f_r G factor
+}
+
+Rgb eye_path_throughput_survived(const Rgb& T, double q) {
+  if (!(q > 0 && q <= 1)) fail("Eq. (7)", "a Russian roulette survival probability must lie in (0, 1]");
+  if (!finite_non_negative(T)) fail("Eq. (7)", "the eye path throughput must be finite and >= 0");
+  return T * (1.0 / q);
+}
+
 double hit_point_importance(const Rgb& throughput, double W_e) {
   if (!finite_non_negative(W_e)) fail("Eq. (6)", "W_e must be finite and >= 0");
-  if (!finite_non_negative(throughput.r) || !finite_non_negative(throughput.g) ||
-      !finite_non_negative(throughput.b))
+  if (!finite_non_negative(throughput))
     fail("Eq. (7)", "the eye path throughput must be finite and >= 0");
   return W_e * throughput.luminance();  // Eqs. (6), (7)
 }

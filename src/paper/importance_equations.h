@@ -15,6 +15,28 @@
 
 namespace ps {
 
+// Eq. (7), Section 3.1: the throughput of the eye path x = x_0 ... x_t,
+//   T(x') = [ prod_{i=1}^{t-1} f_r(x_{i-1} -> x_i -> x_{i+1}) G(x_{i-1} <-> x_i) ] G(x_{t-1} <-> x_t),
+// estimated as the eye ray is traced (sppm/eye_pass.cpp), one vertex at a
+// time. T starts at 1, the empty product (W_e multiplies it in Eq. (6)).
+// Where the ray scatters at x_i into a sampled direction w_i, T is
+// multiplied by the sample's weight
+//   f_r(x_{i-1} -> x_i -> x_{i+1}) |cos theta_i| / pdf(w_i)
+// (render/bsdf.h's BsdfSample::weight; for mirror and glass the delta in
+// f_r and pdf cancels): the solid-angle form of f_r G, in which the second
+// cosine of each G and its 1 / |x_i - x_{i+1}|^2 cancel against the density
+// of the next vertex; the last G(x_{t-1} <-> x_t) enters the same way.
+// Every channel of T and of the weight must be finite and >= 0.
+Rgb eye_path_throughput_scattered(const Rgb& T, const Rgb& scattering_weight);
+
+// The Russian roulette of Section 3.1 ("Russian Roulette is also applied to
+// terminate eye rays with suitable probability") on the estimate of T: a
+// path that survives with probability q carries T / q, so the expected
+// throughput stays T (q * T / q + (1 - q) * 0). q must lie in (0, 1] (the
+// division is guarded: q = 0 would kill every path, so none survives to
+// be divided) and T be finite and >= 0; else std::invalid_argument.
+Rgb eye_path_throughput_survived(const Rgb& T, double q);
+
 // Eqs. (6)/(7), Section 3.1: the visual importance of one hit point,
 //   I_j = W_e(x_0 -> x_1) * T(x'),
 // W_e the importance emitted along the eye ray (1 per ray in the paper),
