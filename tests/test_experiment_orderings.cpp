@@ -24,6 +24,7 @@
 
 #include "scene/gltf_reader.h"
 #include "sppm/sppm_renderer.h"
+#include "util/share.h"
 
 namespace ps {
 namespace {
@@ -73,14 +74,14 @@ Shares measure(const LoadedScene& s, PhotonShooting shooting, int64_t photons, i
   settings.preprocess_passes = 2;
   SppmRenderer renderer(s.ctx, settings);
   for (int i = 0; i < iterations; ++i) renderer.run_iteration();
-  const SppmStats& st = renderer.stats();
+  const ChainPassRecord chain = sum_of_chain_passes(renderer.stats().chain_passes);
   Shares out;
-  out.chain_paths = st.chain_paths;
+  out.chain_paths = chain.steps;
   if (shooting == PhotonShooting::ups) {
-    out.recorded = st.visible_share();
+    out.recorded = share(visible_paths(renderer.stats()), renderer.photon_paths());
   } else {
-    out.recorded = SppmStats::share(st.chain_visible, st.chain_paths);
-    out.candidates = SppmStats::share(st.chain_candidates_visible, st.chain_candidates);
+    out.recorded = share(chain.recorded_visible, chain.steps);
+    out.candidates = share(chain.candidates_visible, chain.candidates);
   }
   return out;
 }

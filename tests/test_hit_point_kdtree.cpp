@@ -60,6 +60,14 @@ std::vector<uint32_t> tree_within(const HitPointKdTree& t, const Vec3& q, Real d
   return out;
 }
 
+// The early-exit queries with every hit point accepted.
+bool any_containing(const HitPointKdTree& t, const Vec3& q) {
+  return t.any_containing_if(q, [](uint32_t) { return true; });
+}
+bool any_within(const HitPointKdTree& t, const Vec3& q, Real d) {
+  return t.any_within_if(q, d, [](uint32_t) { return true; });
+}
+
 Vec3 random_point(Rng& rng, Real lo, Real hi) {
   Real s = hi - lo;
   return {lo + s * rng.uniform(), lo + s * rng.uniform(), lo + s * rng.uniform()};
@@ -102,7 +110,7 @@ TEST(HitPointKdTree, RandomContainingMatchesBruteForce) {
   for (const Vec3& q : random_queries(h, 2, 10000)) {
     std::vector<uint32_t> want = brute_containing(h, q);
     if (tree_containing(tree, q) != want) ++mismatches;
-    if (tree.any_containing(q) != !want.empty()) ++any_mismatches;
+    if (any_containing(tree, q) != !want.empty()) ++any_mismatches;
     found += want.size();
   }
   EXPECT_EQ(mismatches, 0u);
@@ -141,7 +149,7 @@ TEST(HitPointKdTree, RandomWithinMatchesBruteForce) {
     Real d = distances[k % 4];
     std::vector<uint32_t> want = brute_within(h, queries[k], d);
     if (tree_within(tree, queries[k], d) != want) ++mismatches;
-    bool any = tree.any_within(queries[k], d);
+    bool any = any_within(tree, queries[k], d);
     if (any != !want.empty()) ++any_mismatches;
     any_true += any;
     found += want.size();
@@ -173,12 +181,12 @@ TEST(HitPointKdTree, PointExactlyOnTheRadiusCounts) {
     EXPECT_TRUE(tree_containing(tree, Vec3(next_up(1), 0, 0)).empty());
     EXPECT_EQ(tree_containing(tree, Vec3(13, 4, 0)), std::vector<uint32_t>{1});
     EXPECT_TRUE(tree_containing(tree, Vec3(13, next_up(4), 0)).empty());
-    EXPECT_TRUE(tree.any_containing(Vec3(7, 0, 4)));  // (-3, 0, 4) from point 1
+    EXPECT_TRUE(any_containing(tree, Vec3(7, 0, 4)));  // (-3, 0, 4) from point 1
     // Fixed radius: q = (3, 4, 0) is exactly 5 from point 0 and 7.6 from point 1.
     EXPECT_EQ(tree_within(tree, Vec3(3, 4, 0), 5), std::vector<uint32_t>{0});
     EXPECT_TRUE(tree_within(tree, Vec3(3, 4, 0), next_down(5)).empty());
-    EXPECT_TRUE(tree.any_within(Vec3(3, 4, 0), 5));
-    EXPECT_FALSE(tree.any_within(Vec3(3, 4, 0), next_down(5)));
+    EXPECT_TRUE(any_within(tree, Vec3(3, 4, 0), 5));
+    EXPECT_FALSE(any_within(tree, Vec3(3, 4, 0), next_down(5)));
     // The brute force agrees on all of them.
     EXPECT_EQ(brute_containing(sub, Vec3(1, 0, 0)), std::vector<uint32_t>{0});
     EXPECT_TRUE(brute_within(sub, Vec3(3, 4, 0), next_down(5)).empty());
@@ -193,11 +201,10 @@ TEST(HitPointKdTree, EmptyTreeFindsNothing) {
     EXPECT_EQ(t->node_count(), 0u);
     EXPECT_TRUE(tree_containing(*t, Vec3(0, 0, 0)).empty());
     EXPECT_TRUE(tree_within(*t, Vec3(0, 0, 0), 1e30f).empty());
-    EXPECT_FALSE(t->any_containing(Vec3(0, 0, 0)));
-    EXPECT_FALSE(t->any_within(Vec3(0, 0, 0), 1e30f));
+    EXPECT_FALSE(any_containing(*t, Vec3(0, 0, 0)));
+    EXPECT_FALSE(any_within(*t, Vec3(0, 0, 0), 1e30f));
+    EXPECT_EQ(t->max_radius(), 0);
   }
-  built.refit_radii({});
-  EXPECT_FALSE(built.any_within(Vec3(0, 0, 0), 1));
 }
 
 TEST(HitPointKdTree, SinglePoint) {
@@ -205,8 +212,9 @@ TEST(HitPointKdTree, SinglePoint) {
   EXPECT_EQ(tree.node_count(), 1u);
   EXPECT_EQ(tree_containing(tree, Vec3(1, 2, 3.5f)), std::vector<uint32_t>{0});
   EXPECT_TRUE(tree_containing(tree, Vec3(1, 2, 3.6f)).empty());
-  EXPECT_TRUE(tree.any_within(Vec3(1, 2, 5), 2));
-  EXPECT_FALSE(tree.any_within(Vec3(1, 2, 5), 1.9f));
+  EXPECT_TRUE(any_within(tree, Vec3(1, 2, 5), 2));
+  EXPECT_FALSE(any_within(tree, Vec3(1, 2, 5), 1.9f));
+  EXPECT_EQ(tree.max_radius(), 0.5f);
 }
 
 TEST(HitPointKdTree, CoincidentPointsWithDifferentRadii) {
@@ -254,33 +262,25 @@ TEST(HitPointKdTree, RadiusZeroPointsOnlyAtTheirPosition) {
     found += std::count(at.begin(), at.end(), j);
     Vec3 beside(next_up(h.p[j].x), h.p[j].y, h.p[j].z);
     if (tree_containing(tree, beside) != brute_containing(h, beside)) ++mismatches;
-    if (tree.any_containing(beside)) ++mismatches;  // no other point sits there
+    if (any_containing(tree, beside)) ++mismatches;  // no other point sits there
   }
   EXPECT_EQ(mismatches, 0u);
   EXPECT_EQ(found, (h.p.size() + 6) / 7);
 }
 
-TEST(HitPointKdTree, RefitAfterShrinkingAgreesWithRebuild) {
+// The largest radius, which the chain pass checks r_vis against (Section
+// 4.3): the maximum over every point, wherever it sits in the tree.
+TEST(HitPointKdTree, MaxRadiusIsTheLargestOfAllPoints) {
   HitPoints h = random_hit_points(8);
-  HitPointKdTree refit(h.p, h.r);
-  Rng rng(9);
-  for (int round = 0; round < 3; ++round) {
-    // Shrink like SPPM does, and grow a few to check the maxima rise too.
-    for (size_t j = 0; j < h.r.size(); ++j)
-      h.r[j] *= (j % 50 == 0) ? Real(3) : Real(0.5) + Real(0.5) * rng.uniform();
-    refit.refit_radii(h.r);
-    HitPointKdTree rebuilt(h.p, h.r);
-    size_t mismatches = 0, found = 0;
-    for (const Vec3& q : random_queries(h, 10 + round, 3000)) {
-      std::vector<uint32_t> want = brute_containing(h, q);
-      if (tree_containing(refit, q) != want) ++mismatches;
-      if (tree_containing(rebuilt, q) != want) ++mismatches;
-      if (refit.any_containing(q) != !want.empty()) ++mismatches;
-      found += want.size();
-    }
-    EXPECT_EQ(mismatches, 0u) << "round " << round;
-    EXPECT_GT(found, 1000u) << "round " << round;
+  EXPECT_EQ(HitPointKdTree(h.p, h.r).max_radius(), *std::max_element(h.r.begin(), h.r.end()));
+  for (size_t at : {size_t(0), size_t(4321), h.r.size() - 1}) {
+    HitPoints with = h;
+    with.r[at] = Real(0.5);  // above every other radius (at most 0.081)
+    HitPointKdTree tree(with.p, with.r);
+    EXPECT_EQ(tree.max_radius(), Real(0.5)) << "at " << at;
   }
+  std::fill(h.r.begin(), h.r.end(), Real(0));
+  EXPECT_EQ(HitPointKdTree(h.p, h.r).max_radius(), 0);
 }
 
 TEST(HitPointKdTree, SameInputSameVisitingOrder) {
@@ -305,9 +305,7 @@ TEST(HitPointKdTree, BadInputThrows) {
   EXPECT_THROW(tree.build({Vec3(0, 0, 0)}, {-1}), std::invalid_argument);
   EXPECT_THROW(tree.build({Vec3(0, 0, 0)}, {kInfinity}), std::invalid_argument);
   tree.build({Vec3(0, 0, 0), Vec3(1, 0, 0)}, {1, 1});
-  EXPECT_THROW(tree.refit_radii({1}), std::invalid_argument);
-  EXPECT_THROW(tree.refit_radii({1, nan}), std::invalid_argument);
-  EXPECT_THROW(tree.any_within(Vec3(0, 0, 0), -1), std::invalid_argument);
+  EXPECT_THROW(any_within(tree, Vec3(0, 0, 0), -1), std::invalid_argument);
   EXPECT_THROW(tree.for_each_within(Vec3(0, 0, 0), nan, [](uint32_t) {}), std::invalid_argument);
 }
 

@@ -366,10 +366,38 @@ std::vector<SppmPixelStats> density_step_statistics(double N_dim = 5) {
 
 const double kDim = std::pow(0.05, 0.7);  // (5 / 100)^0.7 = 0.1228
 
+// The m the chain samples by: a pixel without a hit point gets the map's
+// smallest m (never 0, or photons landing only near the hit points it
+// holds later would never be sampled), the others keep theirs.
+TEST(ScalarImportanceMap, FloorGivesPixelsWithoutHitPointTheSmallestM) {
+  PixelMap M(3, 2);
+  const double values[] = {0.3, 0, 0.7, 0.5, 0, 0.85};
+  for (size_t i = 0; i < 6; ++i) {
+    M.value[i] = values[i];
+    M.valid[i] = values[i] > 0;
+  }
+  EXPECT_EQ(floored_scalar_importance(M), (std::vector<double>{0.3, 0.3, 0.7, 0.5, 0.3, 0.85}));
+}
+
+// No valid pixel, or a smallest m that is not > 0 (a clamp bound of 0):
+// the floor is 1, and every pixel's m is at least 1.
+TEST(ScalarImportanceMap, FloorIsOneWithoutAPositiveMinimum) {
+  EXPECT_EQ(floored_scalar_importance(PixelMap(2, 1)), (std::vector<double>{1, 1}));
+  PixelMap M(3, 1);
+  M.valid = {1, 1, 0};
+  M.value = {0, 0.5, 0};
+  EXPECT_EQ(floored_scalar_importance(M), (std::vector<double>{1, 1, 1}));
+  M.value = {0.25, 2, 0};
+  EXPECT_EQ(floored_scalar_importance(M), (std::vector<double>{0.25, 2, 0.25}));
+  M.value.pop_back();
+  EXPECT_THROW(floored_scalar_importance(M), std::invalid_argument);
+}
+
 TEST(ImportanceMaps, UniformImportanceWithDensityStep) {
   // Unit throughput everywhere, no hit point in pixel 0.
   const auto hps = grid_hit_points(8, 4, [](int, int) { return Rgb(1); }, {0});
   const ImportanceMaps maps = build_importance_maps(hps, 8, 4, 0.5, density_step_statistics(), {});
+  const std::vector<double> m = floored_scalar_importance(maps.scalar);
   const double I = hit_point_importance(Rgb(1)) / (kPi * 0.25);
   // rho_mid: 15 lit pixels at 1, 16 dim ones at kDim.
   const double rho_mid = (15 + 16 * kDim) / 31;
@@ -384,7 +412,7 @@ TEST(ImportanceMaps, UniformImportanceWithDensityStep) {
       for (const PixelMap* m : {&maps.visual_raw, &maps.visual_clamped, &maps.visual, &maps.density_raw,
                                 &maps.density, &maps.scale, &maps.scalar})
         EXPECT_EQ(m->valid[0], 0);
-      EXPECT_EQ(scalar_importance_of_hit_point(maps, 0), 0.0);
+      EXPECT_EQ(m[0], 0.85);  // the map's smallest m, not 0
       continue;
     }
     const bool lit = p < 16;
@@ -396,10 +424,8 @@ TEST(ImportanceMaps, UniformImportanceWithDensityStep) {
     EXPECT_NEAR(maps.scale.value[i], lit ? 1.0 : s_dim, 1e-13);
     // V is constant, so v_i = v_max and Eq. (10) leaves it: M = V.
     EXPECT_EQ(maps.scalar.value[i], 0.85);
-    EXPECT_EQ(scalar_importance_of_hit_point(maps, p), 0.85);
+    EXPECT_EQ(m[i], 0.85);
   }
-  EXPECT_THROW(scalar_importance_of_hit_point(maps, 32), std::out_of_range);
-  EXPECT_THROW(scalar_importance_of_hit_point(maps, -1), std::out_of_range);
 }
 
 TEST(ImportanceMaps, OtherMiddleDensityReadings) {

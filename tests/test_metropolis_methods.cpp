@@ -123,7 +123,7 @@ TEST(MetropolisMethods, ChainPassRefusesGatherRadiiBeyondTheVisibilityRadius) {
   HitPointKdTree tree({hps[0].p}, radii);
   PhotonSums sums;
   sums.reset(1);
-  EXPECT_THROW(shooter.run_pass(1, 10, hps, radii, tree, Real(0.04), &sums), std::logic_error);
+  EXPECT_THROW(shooter.run_pass(1, 10, hps, tree, Real(0.04), &sums), std::logic_error);
 }
 
 // No UPS pass before the maps: the density map is empty, rho_mid = 0, and
@@ -139,7 +139,7 @@ TEST(MetropolisMethods, ZeroMiddleDensityWarnsAndFallsBackToVisualImportance) {
   EXPECT_NE(r.warnings()[0].find("rho_mid = 0"), std::string::npos);
   ASSERT_NE(r.maps(), nullptr);
   EXPECT_TRUE(r.maps()->scale_was_flat);
-  EXPECT_GT(r.stats().chain_visible, 0u);
+  EXPECT_GT(sum_of_chain_passes(r.stats().chain_passes).recorded_visible, 0u);
 }
 
 }  // namespace

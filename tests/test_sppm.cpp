@@ -7,6 +7,7 @@
 #include "view_factor.h"
 #include "sppm/photon_gather.h"
 #include "sppm/sppm_renderer.h"
+#include "util/share.h"
 
 namespace ps {
 namespace {
@@ -89,13 +90,16 @@ TEST(Sppm, LitPlaneRadianceMatchesClosedFormUnderBothRadiusRules) {
     EXPECT_NEAR(mean.r, expected, 0.02 * expected) << (rule == RadiusRule::kz ? "kz" : "ppm");
     EXPECT_NEAR(mean.g, expected, 0.02 * expected);
     // Every photon lands on the floor, and the camera sees part of it.
-    EXPECT_GT(r.stats().visible_share(), 0.0);
-    EXPECT_LT(r.stats().visible_share(), 0.2);
-    EXPECT_EQ(r.stats().photon_paths, uint64_t(24 * 40000));
+    const UniformPassCounters& ups = r.stats().uniform;
+    const double visible_share = share(ups.visible, ups.paths);
+    EXPECT_GT(visible_share, 0.0);
+    EXPECT_LT(visible_share, 0.2);
+    EXPECT_EQ(r.photon_paths(), uint64_t(24 * 40000));
+    EXPECT_EQ(ups.paths, uint64_t(24 * 40000));
+    EXPECT_EQ(visible_paths(r.stats()), ups.visible);
     // Every 16th path is also judged under r_vis = R_0 >= the current radii.
-    EXPECT_EQ(r.stats().uniform_sampled, uint64_t(24 * 40000 / 16));
-    double rvis_share = SppmStats::share(r.stats().uniform_sampled_visible_rvis, r.stats().uniform_sampled);
-    EXPECT_GT(rvis_share, 0.9 * r.stats().visible_share());
+    EXPECT_EQ(ups.sampled, uint64_t(24 * 40000 / 16));
+    EXPECT_GT(share(ups.sampled_visible_rvis, ups.sampled), 0.9 * visible_share);
   }
 }
 

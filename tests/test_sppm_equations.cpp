@@ -152,6 +152,15 @@ TEST(SppmEquations, RadiusFloorNeverBindsInAMillionIterations) {
 
 // Eq. (5) and (3)
 
+TEST(SppmEquations, Eq3PhotonTermIsBrdfTimesFluxPerChannel) {
+  expect_rgb_near(uniform_photon_flux_contribution({0.25, 0.5, 1}, {4, 2, 1}), {1, 1, 1}, 0);
+  // A red surface reflects nothing of a green photon, a black one nothing at all.
+  EXPECT_TRUE(uniform_photon_flux_contribution({0.5, 0, 0}, {0, 3, 0}).is_black());
+  EXPECT_TRUE(uniform_photon_flux_contribution(Rgb(0), {1, 2, 3}).is_black());
+  // f_r carries the Lambertian 1/pi (rho / pi); Eq. (3) adds no other factor.
+  expect_rgb_near(uniform_photon_flux_contribution(Rgb(0.5 / kPiD), {kPiD, 2 * kPiD, 0}), {0.5, 1, 0}, 1e-15);
+}
+
 TEST(SppmEquations, Eq5PhotonTermIsBrdfTimesFluxTimesWeight) {
   expect_rgb_near(photon_flux_contribution({0.5, 0.25, 1}, {2, 4, 8}, 0.5), {0.5, 0.5, 4}, 0);
   // Eq. (3): uniform shooting, F = 1.
@@ -227,70 +236,94 @@ TEST(SppmEquations, InitialRadiusErrors) {
 // The per-pixel update
 
 TEST(SppmEquations, PixelUpdateKzWithPhotons) {
-  SppmPixelStats s{1.0, 0.0, Rgb(0)};
-  update_pixel_statistics(s, 10, Rgb(1, 2, 0), RadiusRule::kz, 1, kAlpha, 1e-6);
+  SppmPixelStats s{1.0, 0.0, Rgb(0), Rgb(0)};
+  update_pixel_statistics(s, 10, Rgb(1, 2, 0), FluxSum::uniform, RadiusRule::kz, 1, kAlpha, 1e-6);
   EXPECT_NEAR(s.N, 7.0, 1e-15);
   EXPECT_NEAR(s.R, 0.9219544457292887, 1e-15);
-  expect_rgb_near(s.tau, {0.85, 1.7, 0}, 1e-15);
+  expect_rgb_near(s.tau_uniform, {0.85, 1.7, 0}, 1e-15);
 }
 
 TEST(SppmEquations, PixelUpdateKzShrinksWithoutPhotons) {
-  SppmPixelStats s{0.5, 4.0, Rgb(2)};
-  update_pixel_statistics(s, 0, Rgb(0), RadiusRule::kz, 3, kAlpha, 1e-6);
+  SppmPixelStats s{0.5, 4.0, Rgb(2), Rgb(0)};
+  update_pixel_statistics(s, 0, Rgb(0), FluxSum::uniform, RadiusRule::kz, 3, kAlpha, 1e-6);
   EXPECT_EQ(s.N, 4.0);
   EXPECT_NEAR(s.R, 0.5 * std::sqrt(0.925), 1e-15);
-  expect_rgb_near(s.tau, Rgb(2 * 0.925), 1e-15);
+  expect_rgb_near(s.tau_uniform, Rgb(2 * 0.925), 1e-15);
 }
 
 TEST(SppmEquations, PixelUpdatePpmWithPhotons) {
-  SppmPixelStats s{2.0, 0.0, Rgb(0)};
-  update_pixel_statistics(s, 4, Rgb(4, 8, 0), RadiusRule::ppm, 1, 0.25, 1e-6);
+  SppmPixelStats s{2.0, 0.0, Rgb(0), Rgb(0)};
+  update_pixel_statistics(s, 4, Rgb(4, 8, 0), FluxSum::uniform, RadiusRule::ppm, 1, 0.25, 1e-6);
   EXPECT_EQ(s.N, 1.0);
   EXPECT_EQ(s.R, 1.0);
-  expect_rgb_near(s.tau, {1, 2, 0}, 0);
+  expect_rgb_near(s.tau_uniform, {1, 2, 0}, 0);
 }
 
 TEST(SppmEquations, PixelUpdatePpmWithoutPhotonsChangesNothing) {
-  SppmPixelStats empty{0.3, 0.0, Rgb(0)};
-  update_pixel_statistics(empty, 0, Rgb(0), RadiusRule::ppm, 5, kAlpha, 1e-6);
+  SppmPixelStats empty{0.3, 0.0, Rgb(0), Rgb(0)};
+  update_pixel_statistics(empty, 0, Rgb(0), FluxSum::uniform, RadiusRule::ppm, 5, kAlpha, 1e-6);
   EXPECT_EQ(empty.R, 0.3);
   EXPECT_EQ(empty.N, 0.0);
-  EXPECT_TRUE(empty.tau.is_black());
+  EXPECT_TRUE(empty.tau_uniform.is_black());
 
-  SppmPixelStats seen{0.3, 5.0, Rgb(1, 2, 3)};
-  update_pixel_statistics(seen, 0, Rgb(0), RadiusRule::ppm, 5, kAlpha, 1e-6);
+  SppmPixelStats seen{0.3, 5.0, Rgb(1, 2, 3), Rgb(0)};
+  update_pixel_statistics(seen, 0, Rgb(0), FluxSum::uniform, RadiusRule::ppm, 5, kAlpha, 1e-6);
   EXPECT_EQ(seen.R, 0.3);
   EXPECT_EQ(seen.N, 5.0);
-  expect_rgb_near(seen.tau, {1, 2, 3}, 0);
+  expect_rgb_near(seen.tau_uniform, {1, 2, 3}, 0);
 }
 
 TEST(SppmEquations, PixelUpdateAlphaOneKeepsRadiusUnderBothRules) {
   for (RadiusRule rule : {RadiusRule::kz, RadiusRule::ppm}) {
-    SppmPixelStats s{0.3, 0.0, Rgb(0)};
-    for (int64_t i = 1; i <= 1000; ++i) update_pixel_statistics(s, 3, Rgb(1), rule, i, 1.0, 1e-6);
+    SppmPixelStats s{0.3, 0.0, Rgb(0), Rgb(0)};
+    for (int64_t i = 1; i <= 1000; ++i) update_pixel_statistics(s, 3, Rgb(1), FluxSum::uniform, rule, i, 1.0, 1e-6);
     EXPECT_EQ(s.R, 0.3);
     EXPECT_EQ(s.N, 3000.0);
-    EXPECT_NEAR(s.tau.r, 1000.0, 1e-9);
+    EXPECT_NEAR(s.tau_uniform.r, 1000.0, 1e-9);
   }
 }
 
 TEST(SppmEquations, PixelUpdateClampsToFloor) {
   double R_floor = radius_floor(1.0);
-  SppmPixelStats s{1.01 * R_floor, 0.0, Rgb(1)};
-  update_pixel_statistics(s, 0, Rgb(0), RadiusRule::kz, 1, kAlpha, R_floor);
+  SppmPixelStats s{1.01 * R_floor, 0.0, Rgb(1), Rgb(0)};
+  update_pixel_statistics(s, 0, Rgb(0), FluxSum::uniform, RadiusRule::kz, 1, kAlpha, R_floor);
   EXPECT_EQ(s.R, R_floor);  // sqrt(0.85) * 1.01 < 1
   // Eq. (4) sees the clamped radius: (1 / 1.01)^2.
-  EXPECT_NEAR(s.tau.r, 1 / (1.01 * 1.01), 1e-12);
+  EXPECT_NEAR(s.tau_uniform.r, 1 / (1.01 * 1.01), 1e-12);
+}
+
+// Both flux sums shrink by Eq. (4) with the one radius; phi_i joins the
+// sum of its kind of pass only. R and N as in PixelUpdateKzWithPhotons.
+TEST(SppmEquations, PixelUpdateAddsFluxToItsPassKindAndShrinksBoth) {
+  SppmPixelStats chain{1.0, 0.0, Rgb(2), Rgb(4)};
+  update_pixel_statistics(chain, 10, Rgb(1, 2, 0), FluxSum::chain, RadiusRule::kz, 1, kAlpha, 1e-6);
+  EXPECT_NEAR(chain.N, 7.0, 1e-15);
+  EXPECT_NEAR(chain.R, 0.9219544457292887, 1e-15);
+  expect_rgb_near(chain.tau_uniform, Rgb(1.7), 1e-15);         // 2 * 0.85
+  expect_rgb_near(chain.tau_chain, {4.25, 5.1, 3.4}, 1e-15);   // (4 + phi) * 0.85
+
+  SppmPixelStats uniform{1.0, 0.0, Rgb(2), Rgb(4)};
+  update_pixel_statistics(uniform, 10, Rgb(1, 2, 0), FluxSum::uniform, RadiusRule::kz, 1, kAlpha, 1e-6);
+  EXPECT_EQ(uniform.N, chain.N);
+  EXPECT_EQ(uniform.R, chain.R);
+  expect_rgb_near(uniform.tau_uniform, {2.55, 3.4, 1.7}, 1e-15);  // (2 + phi) * 0.85
+  expect_rgb_near(uniform.tau_chain, Rgb(3.4), 1e-15);            // 4 * 0.85
+}
+
+TEST(SppmEquations, PooledFluxScalesOnlyTheChainSum) {
+  const SppmPixelStats s{0.5, 3.0, Rgb(1, 2, 3), Rgb(4, 8, 12)};
+  expect_rgb_near(pooled_flux(s, 0.25), {2, 4, 6}, 0);
+  expect_rgb_near(pooled_flux(s, 0), {1, 2, 3}, 0);  // UPS alone, or f not yet known
 }
 
 TEST(SppmEquations, PixelUpdatePreconditions) {
-  SppmPixelStats s{1.0, 0.0, Rgb(0)};
-  EXPECT_THROW(update_pixel_statistics(s, 1, Rgb(1), RadiusRule::kz, 0, kAlpha, 1e-6),
+  SppmPixelStats s{1.0, 0.0, Rgb(0), Rgb(0)};
+  EXPECT_THROW(update_pixel_statistics(s, 1, Rgb(1), FluxSum::uniform, RadiusRule::kz, 0, kAlpha, 1e-6),
                std::invalid_argument);
-  EXPECT_THROW(update_pixel_statistics(s, 1, Rgb(1), RadiusRule::kz, 1, kAlpha, 0),
+  EXPECT_THROW(update_pixel_statistics(s, 1, Rgb(1), FluxSum::uniform, RadiusRule::kz, 1, kAlpha, 0),
                std::invalid_argument);
-  SppmPixelStats zero{0.0, 0.0, Rgb(0)};
-  EXPECT_THROW(update_pixel_statistics(zero, 1, Rgb(1), RadiusRule::kz, 1, kAlpha, 1e-6),
+  SppmPixelStats zero{0.0, 0.0, Rgb(0), Rgb(0)};
+  EXPECT_THROW(update_pixel_statistics(zero, 1, Rgb(1), FluxSum::uniform, RadiusRule::kz, 1, kAlpha, 1e-6),
                std::logic_error);
 }
 
@@ -303,16 +336,16 @@ TEST(SppmEquations, KzRadianceIsSumOfPerIterationEstimates) {
   const int64_t iterations = 200;
   const double paths_per_iteration = 1000;
   Rng rng(7);
-  SppmPixelStats s{R_1, 0.0, Rgb(0)};
+  SppmPixelStats s{R_1, 0.0, Rgb(0), Rgb(0)};
   Rgb independent(0);
   for (int64_t i = 1; i <= iterations; ++i) {
     Rgb phi(rng.uniform_double(), 2 * rng.uniform_double(), 0);
     double R_i = kz_radius_closed_form(R_1, i, kAlpha);
     independent += phi / (kPiD * R_i * R_i);
-    update_pixel_statistics(s, 3, phi, RadiusRule::kz, i, kAlpha, radius_floor(R_1));
+    update_pixel_statistics(s, 3, phi, FluxSum::uniform, RadiusRule::kz, i, kAlpha, radius_floor(R_1));
   }
   double N_paths = paths_per_iteration * double(iterations);
-  Rgb got = sppm_radiance(s.tau, s.R, N_paths);
+  Rgb got = sppm_radiance(s.tau_uniform, s.R, N_paths);
   Rgb want = independent / N_paths;
   EXPECT_NEAR(got.r / want.r, 1.0, 1e-12);
   EXPECT_NEAR(got.g / want.g, 1.0, 1e-12);

@@ -92,60 +92,6 @@ SppmSettings sppm_settings_from(const Args& args) {
   return sppm;
 }
 
-// The run's SPPM counters for --stats (notes/formats.md): totals, both
-// visible shares, and for the chain methods their figures per pass.
-JsonObject sppm_counters(const SppmRenderer& renderer) {
-  const SppmStats& s = renderer.stats();
-  JsonObject c;
-  c.add("iterations", s.iterations)
-      .add("initial_radius", renderer.initial_radius())
-      .add("photon_paths", s.photon_paths)
-      .add("visible_paths", s.visible_paths)
-      .add("visible_share", s.visible_share())
-      .add("photons_deposited", s.photons_deposited)
-      .add("photons_counted", s.photons_counted)
-      .add("hit_points", s.hit_points)
-      .add("eye_rays", s.eye_rays)
-      .add("photon_rays", s.photon_rays)
-      .add("uniform_pass_paths", s.uniform_pass_paths)
-      .add("uniform_pass_visible_share", SppmStats::share(s.uniform_pass_visible, s.uniform_pass_paths))
-      .add("uniform_pass_visible_share_rvis", SppmStats::share(s.uniform_sampled_visible_rvis, s.uniform_sampled))
-      .add("chain_paths", s.chain_paths)
-      .add("chain_recorded_visible_share", SppmStats::share(s.chain_visible, s.chain_paths))
-      .add("chain_candidates", s.chain_candidates)
-      .add("chain_candidates_visible_share_rvis", SppmStats::share(s.chain_candidates_visible, s.chain_candidates))
-      .add("visibility_radius", double(renderer.visibility_radius()));
-  if (!s.chain_passes.empty()) {
-    // Per pass (the chain passes): acceptance, mutation size d, exchanges,
-    // the image scale (f or visible/all) and both visible shares.
-    std::vector<double> iteration, acceptance, d, exchanges, scale, recorded_share, candidate_share;
-    uint64_t mutations = 0, accepted = 0, exchanged = 0;
-    for (const ChainPassRecord& p : s.chain_passes) {
-      iteration.push_back(double(p.iteration));
-      acceptance.push_back(SppmStats::share(p.mutations_accepted, p.mutations));
-      d.push_back(p.mutation_size);
-      exchanges.push_back(double(p.exchanges));
-      scale.push_back(p.image_scale);
-      recorded_share.push_back(SppmStats::share(p.recorded_visible, p.steps));
-      candidate_share.push_back(SppmStats::share(p.candidates_visible, p.candidates));
-      mutations += p.mutations;
-      accepted += p.mutations_accepted;
-      exchanged += p.exchanges;
-    }
-    c.add("acceptance_rate", SppmStats::share(accepted, mutations))
-        .add("mutations", mutations)
-        .add("exchanges", exchanged)
-        .add("mutation_size", s.chain_passes.back().mutation_size)
-        .add("image_scale", s.chain_passes.back().image_scale);
-    JsonObject passes;
-    passes.add("iteration", iteration).add("acceptance_rate", acceptance).add("mutation_size", d)
-        .add("exchanges", exchanges).add("image_scale", scale).add("recorded_visible_share", recorded_share)
-        .add("candidates_visible_share_rvis", candidate_share);
-    c.add("chain_passes", passes);
-  }
-  return c;
-}
-
 MethodResult render_sppm(const RenderContext& ctx, const Args& args, const std::string& scene_path) {
   const SppmSettings sppm = sppm_settings_from(args);
   ProgressiveRunSettings run;
@@ -179,16 +125,12 @@ MethodResult render_sppm(const RenderContext& ctx, const Args& args, const std::
     dump_photon_distribution(renderer.photons_per_pixel(), ctx.width, ctx.height, dir + "/photon_distribution");
   }
 
-  const SppmStats& s = renderer.stats();
   MethodResult r;
   r.image = renderer.image();
-  r.counters = sppm_counters(renderer);
-  r.timings.add("eye_pass_seconds", s.eye_seconds)
-      .add("kdtree_seconds", s.tree_seconds)
-      .add("photon_pass_seconds", s.photon_seconds)
-      .add("statistics_seconds", s.update_seconds)
-      .add("map_seconds", s.map_seconds);
-  r.image.metadata = {{"iterations_run", std::to_string(s.iterations)}, {"photon_paths", std::to_string(s.photon_paths)},
+  add_counters(renderer, &r.counters);
+  add_timings(renderer.stats().timings, &r.timings);
+  r.image.metadata = {{"iterations_run", std::to_string(renderer.iterations())},
+                      {"photon_paths", std::to_string(renderer.photon_paths())},
                       {"initial_radius", std::to_string(renderer.initial_radius())}};
   return r;
 }

@@ -1,7 +1,5 @@
 #include "maps/importance_maps.h"
 
-#include <stdexcept>
-#include <string>
 #include <utility>
 
 #include "maps/median_filter.h"
@@ -35,12 +33,6 @@ ImportanceMaps build_importance_maps(const std::vector<HitPoint>& hit_points, in
   // Section 3.3, Eq. (10): M.
   maps.scalar = scalar_importance_map(maps.visual, maps.scale);
   return maps;
-}
-
-double scalar_importance_of_hit_point(const ImportanceMaps& maps, int32_t pixel) {
-  if (pixel < 0 || size_t(pixel) >= maps.scalar.size())
-    throw std::out_of_range("scalar importance: pixel " + std::to_string(pixel) + " outside the map");
-  return maps.scalar.valid[size_t(pixel)] ? maps.scalar.value[size_t(pixel)] : 0.0;
 }
 
 }  // namespace ps

@@ -53,12 +53,4 @@ ImportanceMaps build_importance_maps(const std::vector<HitPoint>& hit_points, in
                                      const std::vector<SppmPixelStats>& ups_statistics,
                                      const ImportanceMapSettings& settings);
 
-// M for a hit point in the given pixel: that pixel's m. A pixel that had no
-// hit point when the maps were built (its eye ray escaped, or died in a
-// specular chain) gives 0, so photons landing only near such hit points
-// have F = 0 and do not attract the chain; every valid pixel has
-// m >= clamp_lo > 0 with the paper's settings. A pixel outside the map
-// throws std::out_of_range.
-double scalar_importance_of_hit_point(const ImportanceMaps& maps, int32_t pixel);
-
 }  // namespace ps

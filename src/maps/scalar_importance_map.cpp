@@ -1,5 +1,6 @@
 #include "maps/scalar_importance_map.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "paper/importance_equations.h"
@@ -20,6 +21,16 @@ PixelMap scalar_importance_map(const PixelMap& visual, const PixelMap& scale) {
     out.valid[i] = 1;
   }
   return out;
+}
+
+std::vector<double> floored_scalar_importance(const PixelMap& scalar) {
+  check_pixel_map(scalar, "scalar importance floor");
+  const ValidRange range = valid_range(scalar);
+  double floor_m = range.count ? range.min : 1.0;
+  if (!(floor_m > 0)) floor_m = 1.0;
+  std::vector<double> m(scalar.size());
+  for (size_t p = 0; p < m.size(); ++p) m[p] = scalar.valid[p] ? std::max(scalar.value[p], floor_m) : floor_m;
+  return m;
 }
 
 }  // namespace ps

@@ -3,6 +3,8 @@
 // where the scale map S is large (few photons).
 #pragma once
 
+#include <vector>
+
 #include "maps/pixel_map.h"
 
 namespace ps {
@@ -14,5 +16,16 @@ namespace ps {
 // valid at the same pixels (both come from one eye pass's hit points);
 // otherwise std::invalid_argument.
 PixelMap scalar_importance_map(const PixelMap& visual, const PixelMap& scale);
+
+// The m per pixel that the paper's chain samples by (F = M U / f, Section
+// 3.3), from the scalar importance map M: a pixel with no hit point when
+// the maps were built (its eye ray escaped, or died in a specular chain)
+// may hold one in a later iteration, and gets the map's smallest m there,
+// never 0, so F > 0 wherever a photon can contribute (a photon landing only
+// near such hit points would otherwise never be sampled: bias). Every
+// pixel gets at least that floor. A map without a valid pixel, or whose
+// smallest m is not > 0 (only a clamp bound of 0 can give one), has floor 1.
+// The map's sizes must agree (check_pixel_map).
+std::vector<double> floored_scalar_importance(const PixelMap& scalar);
 
 }  // namespace ps

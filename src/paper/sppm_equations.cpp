@@ -95,7 +95,7 @@ double initial_radius(const Vec3& bbox_extent, int64_t pixels) {
   return 4 * mean_extent / std::sqrt(double(pixels));
 }
 
-void update_pixel_statistics(SppmPixelStats& s, double M_i, const Rgb& phi_i, RadiusRule rule,
+void update_pixel_statistics(SppmPixelStats& s, double M_i, const Rgb& phi_i, FluxSum sum, RadiusRule rule,
                              int64_t i, double alpha, double R_floor) {
   check_iteration(i, "pixel statistics");
   if (!(R_floor > 0)) throw std::invalid_argument("pixel statistics: R_floor must be > 0");
@@ -103,7 +103,9 @@ void update_pixel_statistics(SppmPixelStats& s, double M_i, const Rgb& phi_i, Ra
   double R_next = rule == RadiusRule::kz ? kz_radius_update(s.R, i, alpha)           // Eq. (13)
                                          : ppm_radius_update(s.R, s.N, M_i, alpha);  // Eq. (2)
   R_next = floor_radius(R_next, R_floor);
-  s.tau = shared_flux_update(s.tau, phi_i, R_next, s.R);  // Eq. (4)
+  const bool chain = sum == FluxSum::chain;
+  s.tau_uniform = shared_flux_update(s.tau_uniform, chain ? Rgb() : phi_i, R_next, s.R);  // Eq. (4)
+  s.tau_chain = shared_flux_update(s.tau_chain, chain ? phi_i : Rgb(), R_next, s.R);      // Eq. (4)
   s.N = N_next;
   s.R = R_next;
 }

@@ -67,20 +67,29 @@ double radius_floor(double R_0);
 // max(R, floor): the radius clamped to the floor.
 double floor_radius(double R, double R_floor);
 
-// Eq. (5), one photon's term of the iteration flux (Eq. (3) is its case
-// F = 1, uniform photon shooting):
-//   f_r(x_i, w_i, w_p) * phi_p(x_p, w_p) / F(P)
-// with the path's weight inv_F = 1 / F(P) (UPS: 1; RAPT: visible uniform
-// paths / all uniform paths; the paper: f / (M(P) U(P))). The caller sums
-// these over the M_i photons of the iteration, and multiplies the sum once
-// by the eye path's throughput up to the hit point (equations.md, Eq. (3));
-// that product is the phi_i given to update_pixel_statistics.
+// Eq. (3), one photon's term of the iteration flux under uniform photon
+// shooting (F(P) = 1, Section 3):
+//   phi_i(x_i, w_i) = sum_{p=1}^{M_i(x_i)} f_r(x_i, w_i, w_p) phi_p(x_p, w_p),
+// the product taken per channel (a red surface reflects nothing of a green
+// photon). The photons of one iteration arrive path by path, so the sum is
+// accumulated as they are found (sppm/photon_gather.cpp: one term per
+// photon within R_i of the hit point), each term multiplied there by the
+// eye path's throughput up to x_i (HitPoint::beta).
+inline Rgb uniform_photon_flux_contribution(const Rgb& f_r, const Rgb& phi_p) { return f_r * phi_p; }
+
+// Eq. (5), one photon's term of the iteration flux for any photon sampling
+// density F(P): Eq. (3)'s term divided by F(P),
+//   f_r(x_i, w_i, w_p) * phi_p(x_p, w_p) / F(P),
+// with the path's weight inv_F = 1 / F(P) (UPS: 1, which multiplies Eq.
+// (3)'s term exactly; RAPT: visible uniform paths / all uniform paths; the
+// paper: f / (M(P) U(P))). One gather routine serves every method: the
+// paper itself derives (5) as (3) with the omitted 1/F(P) written out.
 // A chain state always has F(P) > 0 (equations.md, Eq. (5): "assert it"),
 // so inv_F must be finite and > 0; anything else throws std::logic_error.
 inline Rgb photon_flux_contribution(const Rgb& f_r, const Rgb& phi_p, double inv_F) {
   if (!(inv_F > 0) || !std::isfinite(inv_F))
     throw std::logic_error("Eq. (5): photon path weight 1/F(P) must be finite and > 0");
-  return f_r * phi_p * inv_F;
+  return uniform_photon_flux_contribution(f_r, phi_p) * inv_F;
 }
 
 // Eq. (4): tau_{i+1}(S) = (tau_i(S) + phi_i) * (R_{i+1}(S) / R_i(S))^2,
@@ -113,24 +122,44 @@ enum class RadiusRule {
   ppm,  // Eq. (2), implemented for comparison
 };
 
+// Which flux sum of a pixel an iteration's photons join. The paper's method
+// pools its UPS passes (weight 1/F = 1, Eq. (3)) with its chain passes
+// (weight 1/F up to a factor known only at display time, Eq. (5), (11)), so
+// each kind of pass keeps its own tau, both shrunk by Eq. (4) with the one
+// shared radius (equations.md).
+enum class FluxSum {
+  uniform,  // a UPS pass
+  chain,    // a chain pass (RAPT or the paper's method)
+};
+
 // One pixel's shared statistics over all iterations (pbrt's SPPMPixel, in
 // the paper's symbols).
 struct SppmPixelStats {
-  double R = 0;  // R_i(S), shared radius: Eq. (2) or Eq. (13)
-  double N = 0;  // N_i(S), accumulated photon count: Eq. (1)
-  Rgb tau;       // tau_i(S), shared accumulated flux: Eq. (4)
+  double R = 0;     // R_i(S), shared radius: Eq. (2) or Eq. (13)
+  double N = 0;     // N_i(S), accumulated photon count: Eq. (1)
+  Rgb tau_uniform;  // tau_i(S) of the UPS passes: Eq. (4)
+  Rgb tau_chain;    // tau_i(S) of the chain passes: Eq. (4), the same radii
 };
 
 // Applies iteration i's update (i 1-based) to s, given M_i (photons within
-// s.R of this iteration's hit point) and phi_i (their Eq. (5) sum times the
-// eye path's throughput):
+// s.R of this iteration's hit point) and phi_i (their Eq. (3)/(5) sum times
+// the eye path's throughput), gathered by a pass of kind `sum`:
 //   N by Eq. (1); R by Eq. (13) (kz) or Eq. (2) (ppm), then clamped to
-//   R_floor; tau by Eq. (4) with the new radius.
+//   R_floor; both flux sums by Eq. (4) with the new radius, phi_i added to
+//   the one of its kind of pass.
 // Under kz the radius shrinks every iteration whether or not photons
 // arrived (Knaus-Zwicker: the radius sequence is fixed in advance). Under
 // ppm, M_i = 0 leaves R unchanged (ratio N/N, or the 0/0 guard); under
 // both, M_i = 0 leaves N unchanged. Requires s.R > 0, R_floor > 0, i >= 1.
-void update_pixel_statistics(SppmPixelStats& s, double M_i, const Rgb& phi_i, RadiusRule rule,
+void update_pixel_statistics(SppmPixelStats& s, double M_i, const Rgb& phi_i, FluxSum sum, RadiusRule rule,
                              int64_t i, double alpha, double R_floor);
+
+// The flux the radiance estimate divides (sppm_radiance's tau): the UPS
+// passes' sum as it is, the chain passes' times chain_image_scale (RAPT:
+// visible / all uniform paths; the paper's method: f, Eq. (11); 0 while
+// unknown or without a chain).
+inline Rgb pooled_flux(const SppmPixelStats& s, double chain_image_scale) {
+  return s.tau_uniform + s.tau_chain * chain_image_scale;
+}
 
 }  // namespace ps

@@ -4,7 +4,9 @@
 
 #include "geometry/spawn.h"
 #include "math/rng.h"
+#include "paper/importance_equations.h"
 #include "render/bsdf.h"
+#include "util/json_writer.h"
 
 namespace ps {
 
@@ -29,7 +31,7 @@ EyePass trace_eye_pass(const RenderContext& ctx, uint64_t seed, int64_t iteratio
       Rng rng(iteration_seed, pixel);
       Real jx = rng.uniform(), jy = rng.uniform();
       Ray ray = camera_ray(ctx.camera, ctx.width, ctx.height, Real(x) + jx, Real(y) + jy);
-      Rgb beta(1.0);  // W_e = 1 per eye ray (Section 3.1)
+      Rgb beta(1.0);  // T of Eq. (7), the empty product; W_e = 1 per eye ray (Section 3.1)
       for (int bounce = 0; bounce <= max_depth; ++bounce) {
         Hit hit;
         ++pass.rays;
@@ -47,17 +49,26 @@ EyePass trace_eye_pass(const RenderContext& ctx, uint64_t seed, int64_t iteratio
         Real u_lobe = rng.uniform(), u1 = rng.uniform(), u2 = rng.uniform();
         BsdfSample bs;
         if (!sample_bsdf(m, hit.ng, wo, u_lobe, u1, u2, TransportMode::Radiance, &bs)) break;
-        beta *= bs.weight;
+        beta = eye_path_throughput_scattered(beta, bs.weight);  // Eq. (7)
         if (bounce + 1 >= kEyeRouletteStart) {
           double q = std::min(0.95, beta.max());
           if (!(rng.uniform_double() < q)) break;
-          beta *= 1.0 / q;
+          beta = eye_path_throughput_survived(beta, q);  // Eq. (7), roulette
         }
         ray = spawn_ray(hit, bs.wi);
       }
     }
   }
   return pass;
+}
+
+void count_eye_pass(const EyePass& pass, EyePassCounters* counters) {
+  counters->rays += pass.rays;
+  counters->hit_points += pass.hit_points.size();
+}
+
+void add_counters(const EyePassCounters& counters, JsonObject* out) {
+  out->add("hit_points", counters.hit_points).add("eye_rays", counters.rays);
 }
 
 }  // namespace ps

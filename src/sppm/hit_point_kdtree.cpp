@@ -89,27 +89,4 @@ uint32_t HitPointKdTree::build_node(uint32_t begin, uint32_t end, std::vector<ui
   return n;
 }
 
-void HitPointKdTree::refit_radii(const std::vector<Real>& radii) {
-  if (radii.size() != points_.size())
-    throw std::invalid_argument("hit point kd-tree: refit with a different number of radii");
-  for (Real r : radii)
-    if (!valid_radius(r))
-      throw std::invalid_argument("hit point kd-tree: radius must be finite and >= 0");
-  // Children follow their parent in the array: walking it backwards
-  // finishes every child before its parent.
-  for (size_t n = nodes_.size(); n-- > 0;) {
-    Node& node = nodes_[n];
-    if (node.count == 0) {
-      node.r_max = std::max(nodes_[n + 1].r_max, nodes_[node.offset].r_max);
-      continue;
-    }
-    Real r_max = 0;
-    for (uint32_t k = node.offset; k < node.offset + node.count; ++k) {
-      points_[k].r = radii[points_[k].index];
-      r_max = std::max(r_max, points_[k].r);
-    }
-    node.r_max = r_max;
-  }
-}
-
 }  // namespace ps

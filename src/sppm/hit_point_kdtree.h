@@ -26,9 +26,10 @@
 // radius r_vis >= every R_j in double stays >= every radius here.
 //
 // Four queries, one traversal: for_each_containing (which hit points
-// receive a photon landing at q: Eq. (3)'s "within R_i(S)"), any_containing
-// (the same, stopping at the first), for_each_within (the hit points within
-// a fixed distance d: Eq. (8)'s neighbours) and any_within (is any hit
+// receive a photon landing at q: Eq. (3)'s "within R_i(S)"),
+// any_containing_if (the same, stopping at the first accepted one: RAPT's
+// V(p)), for_each_within (the hit points within a fixed distance d: Eq.
+// (8)'s neighbours, the paper's M(p)) and any_within_if (is an accepted hit
 // point within the fixed visibility radius: U(p), Section 4.3). Callbacks
 // are templates, inlined into the traversal: no std::function in the
 // photon pass's inner loop.
@@ -65,20 +66,11 @@ class HitPointKdTree {
   // 2^32 points); otherwise std::invalid_argument.
   void build(const std::vector<Vec3>& positions, const std::vector<Real>& radii);
 
-  // New radii for the same hit points (radii[j] for point j): recomputes
-  // the subtree maxima without rebuilding. SPPM shrinks the radii after
-  // each photon pass; the tree is rebuilt when the hit points change.
-  void refit_radii(const std::vector<Real>& radii);
-
   // Calls visit(j), j the uint32_t hit point number, for every hit point
   // with q within its own radius r_j of p_j.
   template <typename Visit>
   void for_each_containing(const Vec3& q, Visit&& visit) const {
     traverse(q, OwnRadii{}, [&](uint32_t j) { visit(j); return false; });
-  }
-  // Whether some hit point j has q within r_j of p_j; stops at the first.
-  bool any_containing(const Vec3& q) const {
-    return traverse(q, OwnRadii{}, [](uint32_t) { return true; });
   }
 
   // Whether some hit point j has q within r_j of p_j and accept(j) true;
@@ -99,11 +91,10 @@ class HitPointKdTree {
   bool any_within_if(const Vec3& q, Real r, Accept&& accept) const {
     return traverse(q, FixedRadius{checked_radius(r)}, [&](uint32_t j) { return bool(accept(j)); });
   }
-  // Whether some hit point lies within distance r of q (r >= 0); stops at
-  // the first.
-  bool any_within(const Vec3& q, Real r) const {
-    return traverse(q, FixedRadius{checked_radius(r)}, [](uint32_t) { return true; });
-  }
+
+  // The largest radius of any hit point (0 for the empty tree): the root's
+  // subtree maximum.
+  Real max_radius() const { return nodes_.empty() ? Real(0) : nodes_[0].r_max; }
 
   size_t size() const { return points_.size(); }
   bool empty() const { return points_.empty(); }

@@ -7,6 +7,8 @@
 #include "paper/metropolis_equations.h"
 #include "sppm/path_targets.h"
 #include "util/error.h"
+#include "util/json_writer.h"
+#include "util/share.h"
 
 namespace ps {
 
@@ -40,41 +42,43 @@ MetropolisShooter::MetropolisShooter(const RenderContext& ctx, PhotonShooting me
   if (method == PhotonShooting::ups) throw std::invalid_argument("MetropolisShooter: UPS has no chain");
 }
 
-// F of a candidate (tracing its path from u when `trace`): RAPT V(p), or
-// the paper's M(p) U(p). Counts traced candidates for the visible share
-// under r_vis (Table 1's second definition).
-void MetropolisShooter::evaluate(ChainPath& p, const PassView& view, bool trace) {
-  if (trace) trace_photon_path(ctx_, p.u.data(), max_depth_, &p.path);
-  if (method_ == PhotonShooting::rapt) {
-    p.F = visible_under_gather_radii(p.path, view.hit_points, view.tree) ? 1.0 : 0.0;
-    // RAPT's target does not need r_vis: its share under r_vis is only a
-    // statistic, so it is measured on every kRaptShareStride-th candidate
-    // (a query per candidate would cost RAPT about 9 % of its time).
-    if (trace && candidates_seen_++ % kRaptShareStride == 0) {
-      ++record_.candidates;
-      record_.candidates_visible += visible_under_radius(p.path, view.hit_points, view.tree, view.r_vis);
-    }
-  } else {
-    p.F = scalar_importance_of_path(p.path, view.hit_points, view.tree, view.r_vis, m_of_pixel_);
-    if (trace) {
-      ++record_.candidates;
-      record_.candidates_visible += p.F > 0;  // every pixel's m > 0, so M U > 0 exactly when U = 1
-    }
+// F of a candidate whose path is traced: RAPT V(p), or the paper's M(p) U(p).
+void MetropolisShooter::evaluate(ChainPath& p, const PassView& view) const {
+  p.F = method_ == PhotonShooting::rapt
+            ? (visible_under_gather_radii(p.path, view.hit_points, view.tree) ? 1.0 : 0.0)
+            : scalar_importance_of_path(p.path, view.hit_points, view.tree, view.r_vis, m_of_pixel_);
+}
+
+// The traced candidates visible under r_vis (Table 1's second definition).
+// The paper's F tells it: every pixel's m > 0, so M U > 0 exactly when
+// U = 1. RAPT's target does not need r_vis: its share is only a statistic,
+// so it is measured on every kRaptShareStride-th candidate (a query per
+// candidate would cost RAPT about 9 % of its time).
+void MetropolisShooter::count_candidate(const ChainPath& p, const PassView& view) {
+  if (method_ == PhotonShooting::ours) {
+    ++record_.candidates;
+    record_.candidates_visible += p.F > 0;
+  } else if (candidates_seen_++ % kRaptShareStride == 0) {
+    ++record_.candidates;
+    record_.candidates_visible += visible_under_radius(p.path, view.hit_points, view.tree, view.r_vis);
   }
 }
 
 ChainPassRecord MetropolisShooter::run_pass(int64_t iteration, int64_t steps, const std::vector<HitPoint>& hit_points,
-                                            const std::vector<Real>& radii, const HitPointKdTree& tree, Real r_vis,
-                                            PhotonSums* sums) {
-  for (Real r : radii)
-    if (r > r_vis) throw std::logic_error("Section 4.3: the visibility radius must be >= every gather radius");
+                                            const HitPointKdTree& tree, Real r_vis, PhotonSums* sums) {
+  if (tree.max_radius() > r_vis)
+    throw std::logic_error("Section 4.3: the visibility radius must be >= every gather radius");
   if (method_ == PhotonShooting::ours && m_of_pixel_.size() != size_t(ctx_.width) * size_t(ctx_.height))
     throw std::logic_error("MetropolisShooter: the paper's method needs the scalar importance map first");
 
   record_ = ChainPassRecord{};
   record_.iteration = iteration;
   PassView view{hit_points, tree, r_vis};
-  auto trace_and_evaluate = [&](ChainPath& p) { evaluate(p, view, true); };
+  auto trace_and_evaluate = [&](ChainPath& p) {
+    trace_photon_path(ctx_, p.u.data(), max_depth_, &p.path);
+    evaluate(p, view);
+    count_candidate(p, view);
+  };
   if (!chain_.initialized()) {
     uint64_t tries = settings_.max_initial_tries ? settings_.max_initial_tries : uint64_t(100) * uint64_t(steps);
     tries = std::max<uint64_t>(tries, uint64_t(settings_.initial_candidates));
@@ -83,7 +87,7 @@ ChainPassRecord MetropolisShooter::run_pass(int64_t iteration, int64_t steps, co
                      " uniform paths; the camera sees no lit surface (try more --photons or check the light)");
   } else {
     // The hit points are new this pass: the state's F is judged afresh.
-    chain_.reevaluate_current([&](ChainPath& p) { evaluate(p, view, false); });
+    chain_.reevaluate_current([&](ChainPath& p) { evaluate(p, view); });
   }
 
   auto on_uniform = [&](const ChainPath& y) {
@@ -95,7 +99,6 @@ ChainPassRecord MetropolisShooter::run_pass(int64_t iteration, int64_t steps, co
   for (int64_t k = 0; k < steps; ++k) {
     chain_.step(rng_, trace_and_evaluate, on_uniform);
     const ChainPath& x = chain_.current();
-    ++record_.steps;
     if (!(x.F > 0)) continue;  // re-evaluated to F = 0: it adds nothing (r_vis >= every radius)
     double inv_F = chain_path_weight(x.F, method_ == PhotonShooting::rapt);  // Eq. (5)
     size_t counted = record_photon_path(x.path, inv_F, hit_points, tree, ctx_.scene, sums);
@@ -104,6 +107,7 @@ ChainPassRecord MetropolisShooter::run_pass(int64_t iteration, int64_t steps, co
   if (method_ == PhotonShooting::ours) normalization_.end_iteration();
 
   const ChainCounters& after = chain_.counters();
+  record_.steps = uint64_t(steps);
   record_.exchanges = after.exchanges_accepted - before.exchanges_accepted;
   record_.mutations = after.mutations - before.mutations;
   record_.mutations_accepted = after.mutations_accepted - before.mutations_accepted;
@@ -116,6 +120,54 @@ double MetropolisShooter::image_scale() const {
   if (method_ == PhotonShooting::rapt)
     return uniform_paths_ ? double(uniform_visible_) / double(uniform_paths_) : 0.0;
   return normalization_.available() ? normalization_.value() : 0.0;
+}
+
+ChainPassRecord sum_of_chain_passes(const std::vector<ChainPassRecord>& passes) {
+  ChainPassRecord sum;
+  for (const ChainPassRecord& p : passes) {
+    sum.steps += p.steps;
+    sum.recorded_visible += p.recorded_visible;
+    sum.candidates += p.candidates;
+    sum.candidates_visible += p.candidates_visible;
+    sum.exchanges += p.exchanges;
+    sum.mutations += p.mutations;
+    sum.mutations_accepted += p.mutations_accepted;
+  }
+  if (!passes.empty()) {
+    sum.iteration = passes.back().iteration;
+    sum.mutation_size = passes.back().mutation_size;
+    sum.image_scale = passes.back().image_scale;
+  }
+  return sum;
+}
+
+void add_counters(const std::vector<ChainPassRecord>& passes, JsonObject* out) {
+  const ChainPassRecord all = sum_of_chain_passes(passes);
+  out->add("chain_paths", all.steps)
+      .add("chain_recorded_visible_share", share(all.recorded_visible, all.steps))
+      .add("chain_candidates", all.candidates)
+      .add("chain_candidates_visible_share_rvis", share(all.candidates_visible, all.candidates));
+  if (passes.empty()) return;
+  out->add("acceptance_rate", share(all.mutations_accepted, all.mutations))
+      .add("mutations", all.mutations)
+      .add("exchanges", all.exchanges)
+      .add("mutation_size", all.mutation_size)
+      .add("image_scale", all.image_scale);
+  std::vector<double> iteration, acceptance, d, exchanges, scale, recorded_share, candidate_share;
+  for (const ChainPassRecord& p : passes) {
+    iteration.push_back(double(p.iteration));
+    acceptance.push_back(share(p.mutations_accepted, p.mutations));
+    d.push_back(p.mutation_size);
+    exchanges.push_back(double(p.exchanges));
+    scale.push_back(p.image_scale);
+    recorded_share.push_back(share(p.recorded_visible, p.steps));
+    candidate_share.push_back(share(p.candidates_visible, p.candidates));
+  }
+  JsonObject rows;
+  rows.add("iteration", iteration).add("acceptance_rate", acceptance).add("mutation_size", d)
+      .add("exchanges", exchanges).add("image_scale", scale).add("recorded_visible_share", recorded_share)
+      .add("candidates_visible_share_rvis", candidate_share);
+  out->add("chain_passes", rows);
 }
 
 }  // namespace ps

@@ -24,6 +24,8 @@
 
 namespace ps {
 
+class JsonObject;
+
 enum class PhotonShooting { ups, rapt, ours };
 
 struct MetropolisSettings {
@@ -34,7 +36,8 @@ struct MetropolisSettings {
   uint64_t max_initial_tries = 0;  // uniform paths tried for a first state; 0: 100 x photons per pass
 };
 
-// One pass's chain figures (the --stats per-pass rows).
+// One chain pass's counters (--stats: the totals and the per-pass rows,
+// notes/formats.md).
 struct ChainPassRecord {
   int64_t iteration = 0;
   uint64_t steps = 0;
@@ -46,6 +49,16 @@ struct ChainPassRecord {
   double image_scale = 0;            // f (ours) or visible/all uniform (RAPT) at the end of the pass
 };
 
+// The passes' counts summed; iteration, mutation_size and image_scale are
+// the last pass's (all zero without a pass).
+ChainPassRecord sum_of_chain_passes(const std::vector<ChainPassRecord>& passes);
+
+// Adds chain_paths, chain_recorded_visible_share, chain_candidates,
+// chain_candidates_visible_share_rvis and, after at least one pass,
+// acceptance_rate, mutations, exchanges, mutation_size, image_scale and
+// chain_passes (the per-pass rows as arrays).
+void add_counters(const std::vector<ChainPassRecord>& passes, JsonObject* out);
+
 class MetropolisShooter {
  public:
   MetropolisShooter(const RenderContext& ctx, PhotonShooting method, const MetropolisSettings& settings, int max_depth,
@@ -56,11 +69,11 @@ class MetropolisShooter {
 
   // Runs `steps` chain steps against this pass's hit points and records the
   // states into *sums. r_vis must be >= every hit point's gather radius
-  // (radii) or photons could count through paths the target calls
-  // invisible; that is checked (std::logic_error). Throws RunError naming
-  // the scene when no first state is found.
+  // (the tree's largest) or photons could count through paths the target
+  // calls invisible; that is checked (std::logic_error). Throws RunError
+  // naming the scene when no first state is found.
   ChainPassRecord run_pass(int64_t iteration, int64_t steps, const std::vector<HitPoint>& hit_points,
-                           const std::vector<Real>& radii, const HitPointKdTree& tree, Real r_vis, PhotonSums* sums);
+                           const HitPointKdTree& tree, Real r_vis, PhotonSums* sums);
 
   // What the recorded flux is multiplied by at display time; 0 until known.
   double image_scale() const;
@@ -76,7 +89,8 @@ class MetropolisShooter {
   };
   struct PassView;  // the hit points and tree a pass evaluates against
 
-  void evaluate(ChainPath& p, const PassView& view, bool trace);
+  void evaluate(ChainPath& p, const PassView& view) const;
+  void count_candidate(const ChainPath& p, const PassView& view);
 
   const RenderContext& ctx_;
   PhotonShooting method_;

@@ -14,11 +14,10 @@ namespace {
 
 void write_convergence_row(std::ofstream& csv, const SppmRenderer& renderer, const Image& reference, const Image& image,
                            double render_seconds) {
-  const SppmStats& s = renderer.stats();
   ImageMetrics m = compare_images(reference, image);
   char row[256];
-  std::snprintf(row, sizeof row, "%lld,%llu,%.6f,%.9g,%.9g\n", (long long)s.iterations,
-                (unsigned long long)s.photon_paths, render_seconds, m.rmse, m.relmse);
+  std::snprintf(row, sizeof row, "%lld,%llu,%.6f,%.9g,%.9g\n", (long long)renderer.iterations(),
+                (unsigned long long)renderer.photon_paths(), render_seconds, m.rmse, m.relmse);
   csv << row;
 }
 
@@ -35,35 +34,35 @@ double run_progressive(SppmRenderer& renderer, const ProgressiveRunSettings& set
   double render_seconds = 0;
   double last_drawn = -1;
   for (;;) {
-    bool iterations_done = settings.iterations > 0 && renderer.stats().iterations >= settings.iterations;
+    bool iterations_done = settings.iterations > 0 && renderer.iterations() >= settings.iterations;
     bool time_done = settings.seconds > 0 && render_seconds >= settings.seconds;
     if (iterations_done || time_done) break;
     Timer t;
     renderer.run_iteration();
     render_seconds += t.seconds();
-    const SppmStats& s = renderer.stats();
-    if (!settings.quiet && s.iterations == 1) std::fprintf(stderr, "sppm: initial radius R_0 = %.6g m\n", renderer.initial_radius());
+    const int64_t i = renderer.iterations();
+    if (!settings.quiet && i == 1) std::fprintf(stderr, "sppm: initial radius R_0 = %.6g m\n", renderer.initial_radius());
     if (!settings.quiet && render_seconds - last_drawn >= 0.5) {
       last_drawn = render_seconds;
-      std::fprintf(stderr, "\rsppm: iteration %lld, %llu photon paths, %.1f s", (long long)s.iterations,
-                   (unsigned long long)s.photon_paths, render_seconds);
+      std::fprintf(stderr, "\rsppm: iteration %lld, %llu photon paths, %.1f s", (long long)i,
+                   (unsigned long long)renderer.photon_paths(), render_seconds);
       std::fflush(stderr);
     }
-    if (settings.reference && is_checkpoint(s.iterations)) {
+    if (settings.reference && is_checkpoint(i)) {
       Image image = renderer.image();
       write_convergence_row(csv, renderer, *settings.reference, image, render_seconds);
       char name[32];
-      std::snprintf(name, sizeof name, ".iter%04lld.exr", (long long)s.iterations);
+      std::snprintf(name, sizeof name, ".iter%04lld.exr", (long long)i);
       write_exr(settings.checkpoint_prefix + name, image);
     }
   }
   // The last iteration ends the curve even when it is no checkpoint (a
   // time budget rarely ends on a power of two).
-  if (settings.reference && renderer.stats().iterations > 0 && !is_checkpoint(renderer.stats().iterations))
+  if (settings.reference && renderer.iterations() > 0 && !is_checkpoint(renderer.iterations()))
     write_convergence_row(csv, renderer, *settings.reference, renderer.image(), render_seconds);
   if (!settings.quiet)
-    std::fprintf(stderr, "\rsppm: %lld iterations, %llu photon paths, %.2f s\n", (long long)renderer.stats().iterations,
-                 (unsigned long long)renderer.stats().photon_paths, render_seconds);
+    std::fprintf(stderr, "\rsppm: %lld iterations, %llu photon paths, %.2f s\n", (long long)renderer.iterations(),
+                 (unsigned long long)renderer.photon_paths(), render_seconds);
   return render_seconds;
 }
 

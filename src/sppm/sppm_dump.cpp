@@ -37,11 +37,12 @@ void dump_sppm_state(const SppmRenderer& renderer, int width, int height, const 
       radius.rgb[3 * p + size_t(c)] = float(px[p].R);
       count.rgb[3 * p + size_t(c)] = float(px[p].N);
     }
-    flux.rgb[3 * p] = float(px[p].tau.r);
-    flux.rgb[3 * p + 1] = float(px[p].tau.g);
-    flux.rgb[3 * p + 2] = float(px[p].tau.b);
+    // tau of the UPS passes (the chain passes keep theirs apart: pooled_flux).
+    flux.rgb[3 * p] = float(px[p].tau_uniform.r);
+    flux.rgb[3 * p + 1] = float(px[p].tau_uniform.g);
+    flux.rgb[3 * p + 2] = float(px[p].tau_uniform.b);
   }
-  const std::string iterations = std::to_string(renderer.stats().iterations);
+  const std::string iterations = std::to_string(renderer.iterations());
   for (Image* im : {&radius, &count, &flux}) im->metadata = {{"iterations", iterations}};
   write_exr(dir + "/radius.exr", radius);
   write_exr(dir + "/photon_count.exr", count);

@@ -5,11 +5,12 @@
 //   3. photon pass: trace paths, record their photons    (sppm/photon_path, photon_gather)
 //   4. statistics update, Eq. (1), (2) or (13), (4)      (paper/sppm_equations)
 // Phase 3 shoots photons one of three ways (--method): uniform (UPS,
-// F = 1), RAPT, or the paper's method (sppm/metropolis_shooter.h). The
-// paper's method first runs UPS passes, builds its maps from them
-// (maps/importance_maps.h) and pools those passes into the image:
-// each kind of pass keeps its own flux sum tau, both shrunk by Eq. (4),
-// combined over the total N_paths at display time (equations.md).
+// F = 1, sppm/uniform_photon_pass.h), RAPT, or the paper's method
+// (sppm/metropolis_shooter.h). The paper's method first runs UPS passes,
+// builds its maps from them (maps/importance_maps.h) and pools those passes
+// into the image: each kind of pass keeps its own flux sum tau in the
+// pixel's statistics, both shrunk by Eq. (4), combined over the total
+// N_paths at display time (paper/sppm_equations.h, pooled_flux).
 #pragma once
 
 #include <cstdint>
@@ -25,9 +26,11 @@
 #include "sppm/hit_point_kdtree.h"
 #include "sppm/photon_gather.h"
 #include "sppm/metropolis_shooter.h"
-#include "sppm/photon_path.h"
+#include "sppm/uniform_photon_pass.h"
 
 namespace ps {
+
+class JsonObject;
 
 struct SppmSettings {
   int64_t photons_per_pass = 50000;
@@ -43,28 +46,23 @@ struct SppmSettings {
   ImportanceMapSettings maps;               // ours
 };
 
-// Counters of the whole run so far (doubles for sums, integers for counts).
-struct SppmStats {
-  int64_t iterations = 0;
-  uint64_t photon_paths = 0;      // N_paths: every recorded path, those that hit nothing included
-  uint64_t visible_paths = 0;     // recorded paths with a photon counted at some hit point (current radii)
-  uint64_t uniform_pass_paths = 0, uniform_pass_visible = 0;  // the same, over UPS passes only
-  // UPS paths visible under r_vis (Table 1's second definition), measured
-  // on every 16th path so the statistic costs UPS next to nothing.
-  uint64_t uniform_sampled = 0, uniform_sampled_visible_rvis = 0;
-  uint64_t chain_paths = 0, chain_visible = 0;                // the same, over chain passes only
-  uint64_t chain_candidates = 0, chain_candidates_visible = 0;  // traced candidates; visible under r_vis
-  double map_seconds = 0;         // building the paper's maps
-  double chain_photon_seconds = 0;  // the part of photon_seconds spent in chain passes
-  uint64_t photons_deposited = 0; // deposits on diffuse surfaces
-  uint64_t photons_counted = 0;   // (deposit, hit point) pairs within the radius
-  uint64_t eye_rays = 0, photon_rays = 0;
-  uint64_t hit_points = 0;        // summed over iterations
-  double eye_seconds = 0, tree_seconds = 0, photon_seconds = 0, update_seconds = 0;
-  double visible_share() const { return share(visible_paths, photon_paths); }
-  static double share(uint64_t part, uint64_t all) { return all ? double(part) / double(all) : 0.0; }
-  std::vector<ChainPassRecord> chain_passes;
+// Wall-clock seconds per phase, summed over iterations.
+struct SppmTimings {
+  double eye = 0, tree = 0, photon = 0, update = 0, maps = 0;
+  double chain_photon = 0;  // the part of photon spent in chain passes (make bench; not in --stats)
 };
+
+// The run's counters, one struct per stage, each beside its stage's code.
+struct SppmStats {
+  EyePassCounters eye;                        // sppm/eye_pass.h
+  UniformPassCounters uniform;                // sppm/uniform_photon_pass.h
+  std::vector<ChainPassRecord> chain_passes;  // sppm/metropolis_shooter.h, one per chain pass
+  SppmTimings timings;
+};
+
+// Recorded paths with a photon counted at some hit point within its
+// current radius, over both kinds of pass.
+uint64_t visible_paths(const SppmStats& stats);
 
 class SppmRenderer {
  public:
@@ -77,6 +75,9 @@ class SppmRenderer {
   // plus tau / (pi R^2 N_paths) per pixel.
   Image image() const;
 
+  int64_t iterations() const { return iteration_; }
+  // N_paths: every recorded photon path, those that hit nothing included.
+  uint64_t photon_paths() const { return N_paths_; }
   double initial_radius() const { return R0_; }
   const SppmStats& stats() const { return stats_; }
   const std::vector<SppmPixelStats>& pixel_stats() const { return pixels_; }
@@ -92,18 +93,16 @@ class SppmRenderer {
  private:
   void fix_initial_radius();
   void build_tree();
-  void uniform_photon_pass();
-  void chain_photon_pass();
   void build_maps();
-  void update_statistics(bool chain_pass);
+  void update_statistics(FluxSum sum);
 
   const RenderContext& ctx_;
   SppmSettings settings_;
+  int64_t iteration_ = 0;  // i, 1-based once the first iteration runs
+  uint64_t N_paths_ = 0;
   double R0_ = 0, R_floor_ = 0;
   Real r_vis_ = 0;
   std::vector<SppmPixelStats> pixels_;
-  std::vector<Rgb> chain_tau_;  // tau of the chain passes, Eq. (4) with the same radii
-  std::vector<Real> radii_;     // this iteration's gather radii, per hit point
   std::vector<double> photons_per_pixel_;
   std::unique_ptr<MetropolisShooter> shooter_;
   std::unique_ptr<ImportanceMaps> maps_;
@@ -112,9 +111,16 @@ class SppmRenderer {
   EyePass eye_;
   HitPointKdTree tree_;
   PhotonSums sums_;
-  PhotonPath path_;
-  std::vector<Real> u_;
   SppmStats stats_;
 };
+
+// The run's counters for --stats (notes/formats.md): iterations,
+// initial_radius, visibility_radius, photon_paths, visible_paths,
+// visible_share, then each stage's (add_counters of EyePassCounters,
+// UniformPassCounters and the chain passes).
+void add_counters(const SppmRenderer& renderer, JsonObject* out);
+// eye_pass_seconds, kdtree_seconds, photon_pass_seconds,
+// statistics_seconds, map_seconds.
+void add_timings(const SppmTimings& timings, JsonObject* out);
 
 }  // namespace ps

@@ -13,6 +13,7 @@
 #include "scene/gltf_reader.h"
 #include "sppm/sppm_renderer.h"
 #include "util/memory.h"
+#include "util/share.h"
 #include "util/timer.h"
 
 int main(int argc, char** argv) {
@@ -42,22 +43,24 @@ int main(int argc, char** argv) {
     for (int i = 0; i < total; ++i) renderer.run_iteration();
     double seconds = timer.seconds();
     const ps::SppmStats& s = renderer.stats();
-    const double n = double(s.iterations);
+    const ps::SppmTimings& t = s.timings;
+    const ps::ChainPassRecord chain = ps::sum_of_chain_passes(s.chain_passes);
+    const double n = double(renderer.iterations());
     const double chain_passes = double(s.chain_passes.size()), uniform_passes = n - chain_passes;
-    const double uniform_photon_s = s.photon_seconds - s.chain_photon_seconds;
+    const double uniform_photon_s = t.photon - t.chain_photon;
     std::printf(
         "scene=%s method=%s size=%dx%d photons_per_pass=%lld iterations=%lld s_per_iteration=%.3f eye_s=%.3f "
         "kdtree_s=%.3f ups_pass_photon_s=%.3f chain_pass_photon_s=%.3f map_s=%.3f photon_paths_per_s=%.0f "
         "peak_mib=%.1f ups_visible_share=%.4f ups_visible_share_rvis=%.4f chain_recorded_visible_share=%.4f chain_candidates_visible_share_rvis=%.4f "
         "R0=%.5g\n",
-        path.c_str(), method.c_str(), width, height, photons, (long long)s.iterations, seconds / n, s.eye_seconds / n,
-        s.tree_seconds / n, uniform_passes > 0 ? uniform_photon_s / uniform_passes : 0.0,
-        chain_passes > 0 ? s.chain_photon_seconds / chain_passes : 0.0, s.map_seconds,
-        double(s.photon_paths) / s.photon_seconds, ps::peak_memory_mib(),
-        ps::SppmStats::share(s.uniform_pass_visible, s.uniform_pass_paths),
-        ps::SppmStats::share(s.uniform_sampled_visible_rvis, s.uniform_sampled),
-        ps::SppmStats::share(s.chain_visible, s.chain_paths),
-        ps::SppmStats::share(s.chain_candidates_visible, s.chain_candidates), renderer.initial_radius());
+        path.c_str(), method.c_str(), width, height, photons, (long long)renderer.iterations(), seconds / n, t.eye / n,
+        t.tree / n, uniform_passes > 0 ? uniform_photon_s / uniform_passes : 0.0,
+        chain_passes > 0 ? t.chain_photon / chain_passes : 0.0, t.maps,
+        double(renderer.photon_paths()) / t.photon, ps::peak_memory_mib(),
+        ps::share(s.uniform.visible, s.uniform.paths),
+        ps::share(s.uniform.sampled_visible_rvis, s.uniform.sampled),
+        ps::share(chain.recorded_visible, chain.steps),
+        ps::share(chain.candidates_visible, chain.candidates), renderer.initial_radius());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_sppm: %s\n", e.what());

@@ -1,0 +1,56 @@
+#include "sppm/uniform_photon_pass.h"
+
+#include "math/rng.h"
+#include "sppm/path_targets.h"
+#include "sppm/photon_path.h"
+#include "util/json_writer.h"
+#include "util/share.h"
+
+namespace ps {
+
+namespace {
+
+// Tag that keeps the photon pass's random stream apart from the eye pass's.
+constexpr uint64_t kPhotonStreamTag = 0x70686f746f6e73ULL;  // "photons"
+
+// The counters of the k-th path of a pass, `counted` its (deposit, hit
+// point) pairs within the current radii.
+void count_path(const PhotonPath& path, size_t counted, int64_t k, const std::vector<HitPoint>& hit_points,
+                const HitPointKdTree& tree, Real r_vis, UniformPassCounters* c) {
+  ++c->paths;
+  c->visible += counted > 0;
+  c->photons_deposited += path.deposits.size();
+  c->photons_counted += counted;
+  c->rays += uint64_t(path.segments);
+  if (k % kVisibilitySampleStride == 0) {
+    ++c->sampled;
+    c->sampled_visible_rvis += visible_under_radius(path, hit_points, tree, r_vis);
+  }
+}
+
+}  // namespace
+
+void add_counters(const UniformPassCounters& c, JsonObject* out) {
+  out->add("uniform_pass_paths", c.paths)
+      .add("uniform_pass_visible_share", share(c.visible, c.paths))
+      .add("uniform_pass_visible_share_rvis", share(c.sampled_visible_rvis, c.sampled))
+      .add("photons_deposited", c.photons_deposited)
+      .add("photons_counted", c.photons_counted)
+      .add("photon_rays", c.rays);
+}
+
+void uniform_photon_pass(const RenderContext& ctx, uint64_t seed, int64_t iteration, int64_t photons, int max_depth,
+                         const std::vector<HitPoint>& hit_points, const HitPointKdTree& tree, Real r_vis,
+                         PhotonSums* sums, UniformPassCounters* counters) {
+  Rng rng(mix_seed(seed ^ kPhotonStreamTag, uint64_t(iteration)));
+  std::vector<Real> u(size_t(photon_path_dimension(max_depth)));
+  PhotonPath path;
+  for (int64_t k = 0; k < photons; ++k) {
+    for (Real& v : u) v = rng.uniform();
+    trace_photon_path(ctx, u.data(), max_depth, &path);
+    size_t counted = record_photon_path(path, 1.0, hit_points, tree, ctx.scene, sums);  // 1/F = 1, Eq. (3)
+    count_path(path, counted, k, hit_points, tree, r_vis, counters);
+  }
+}
+
+}  // namespace ps
