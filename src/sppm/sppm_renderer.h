@@ -72,7 +72,7 @@ class SppmRenderer {
   void run_iteration();
 
   // The current estimate: emission seen directly (averaged over iterations)
-  // plus tau / (pi R^2 N_paths) per pixel.
+  // plus pooled_flux / (pi R^2 N_paths) per pixel.
   Image image() const;
 
   int64_t iterations() const { return iteration_; }
