@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "render/render_context.h"
-#include "sppm/hit_point.h"
-#include "sppm/hit_point_kdtree.h"
+#include "hitpoints/hit_point.h"
+#include "hitpoints/hit_point_kdtree.h"
 #include "sppm/photon_gather.h"
 
 namespace ps {
