@@ -47,7 +47,6 @@ foreach(test_source ${PHOTONSHOOT_TESTS})
   target_link_libraries(${test_name} PRIVATE photonshoot_core GTest::gtest_main)
   target_compile_definitions(${test_name} PRIVATE
     PHOTONSHOOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    PHOTONSHOOT_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
     PHOTONSHOOT_BINARY="$<TARGET_FILE:photonshoot>"
     GENERATE_SCENES_BINARY="$<TARGET_FILE:generate_scenes>")
   add_dependencies(${test_name} photonshoot generate_scenes)

@@ -46,6 +46,5 @@ inline std::string scratch_dir(const std::string& name) {
 }
 
 inline std::string source_path(const std::string& relative) { return std::string(PHOTONSHOOT_SOURCE_DIR) + "/" + relative; }
-inline std::string shared_path(const std::string& relative) { return std::string(PHOTONSHOOT_SHARED_DIR) + "/" + relative; }
 
 }  // namespace ps::testing

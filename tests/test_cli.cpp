@@ -21,7 +21,6 @@ using testing::CliResult;
 using testing::read_file_bytes;
 using testing::run_cli;
 using testing::scratch_dir;
-using testing::shared_path;
 using testing::source_path;
 
 int count_lines(const std::string& s) {
@@ -64,11 +63,10 @@ TEST(Cli, MissingSceneFileIsNamed) {
 // Every Khronos sample lacks a camera or an emitter: render refuses it with
 // that reason; the geometry-only commands accept it.
 TEST(Cli, SamplesWithoutCameraOrEmitterAreRefusedForRendering) {
-  const char* samples[] = {"Triangle/glTF-Embedded/Triangle.gltf", "Box/glTF-Embedded/Box.gltf",
-                           "Cameras/glTF-Embedded/Cameras.gltf", "SimpleSparseAccessor/glTF-Embedded/SimpleSparseAccessor.gltf"};
+  const char* samples[] = {"Triangle.gltf", "Box.gltf", "Cameras.gltf", "SimpleSparseAccessor.gltf"};
   std::string dir = scratch_dir("samples");
   for (const char* s : samples) {
-    std::string path = shared_path(std::string("gltf-samples/") + s);
+    std::string path = source_path(std::string("tests/data/gltf-samples/") + s);
     CliResult r = run_cli("render " + path + " --quiet --out " + dir + "/x.exr");
     EXPECT_EQ(r.status, 2) << s << "\n" << r.output;
     bool reason = r.output.find("no camera") != std::string::npos || r.output.find("no emitter") != std::string::npos;

@@ -1,5 +1,5 @@
-// The glTF reader on real Khronos samples (../shared/gltf-samples) and on
-// hand-made files (tests/data/README.md) whose expected numbers are worked
+// The glTF reader on real Khronos samples (tests/data/gltf-samples/SOURCES.md)
+// and on hand-made files (tests/data/README.md) whose expected numbers are worked
 // out by hand in the comments beside each check.
 #include <gtest/gtest.h>
 
@@ -22,7 +22,7 @@ std::string data_path(const std::string& name) {
 }
 
 std::string sample_path(const std::string& name) {
-  return std::string(PHOTONSHOOT_SHARED_DIR) + "/gltf-samples/" + name + "/glTF-Embedded/" + name + ".gltf";
+  return data_path("gltf-samples/" + name + ".gltf");
 }
 
 bool has_warning(const Scene& scene, const std::string& part) {
