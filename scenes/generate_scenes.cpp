@@ -1,6 +1,6 @@
 // Writes the three test scenes of Table 1 (seed paper, Section 5) as glTF:
 // door.gltf, darkroom.gltf, cornell.gltf. Layout, materials and the reason
-// for every choice: scenes/README.md; anchors and targets: ../shared/scenes.md.
+// for every choice, anchors and target shares: scenes/README.md.
 //
 //   generate_scenes OUTDIR [--door-angle DEG] [--darkroom-hole M]
 //                   [--only door|darkroom|cornell]
@@ -34,7 +34,7 @@ void add_piece(tinygltf::Model& model, const std::string& name, int material, Bu
 
 // ---------------------------------------------------------------------------
 // Door: after the "door ajar" scene of Veach and Guibas, Metropolis Light
-// Transport (SIGGRAPH 1997), with the sizes of ../shared/scenes.md. The
+// Transport (SIGGRAPH 1997), with its sizes (scenes/README.md). The
 // camera's room (z from 0 to 10) and the light's room (behind the partition
 // wall, z < -0.24) share one shell 8 m wide and 3.8 m high. The door opens
 // into the camera's room; the only light reaches it through the wedge

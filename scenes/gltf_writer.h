@@ -1,6 +1,6 @@
 // Assembles a glTF 2.0 model for the scene generator and writes it with
 // tinygltf: one embedded buffer, one mesh (one primitive) per named piece,
-// the material conventions of ../shared/scenes.md ("glTF 2.0 rules"), one
+// the material conventions of scenes/README.md, one
 // perspective camera. Nothing here depends on time or addresses, so the
 // same scene gives the same bytes on every run.
 #pragma once

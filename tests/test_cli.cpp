@@ -187,7 +187,7 @@ TEST(Cli, ChainParametersAreChecked) {
   }
 }
 
-// trace-rays writes exactly the hits of conventions/rays-hits.md: checked
+// trace-rays writes exactly the hits of notes/formats.md: checked
 // against the brute-force tracer, ray by ray.
 TEST(Cli, TraceRaysMatchesBruteForceAndRefusesABrokenRaysFile) {
   std::string dir = scratch_dir("trace-rays");

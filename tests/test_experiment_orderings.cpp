@@ -9,7 +9,7 @@
 // path is recorded), chain_visible / chain_paths for the chain passes of
 // RAPT and ours (the paper's method also records its UPS preprocessing
 // passes; those are left out so that the chain is judged on its own). The
-// second definition of notes (equations.md), candidates visible under the
+// second definition of notes/equations.md, candidates visible under the
 // fixed r_vis, is checked with a weaker bound where it says something.
 //
 // The thresholds come from measured values (seeds 1, 2, 3 and 11 of these

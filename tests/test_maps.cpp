@@ -283,7 +283,7 @@ PixelMap random_density(int w, int h, Rng& rng) {
 }
 
 TEST(ScaleMap, MinimumIsExactlyOneUnderEveryReading) {
-  // equations.md: under the mean reading some pixel has r >= 1, so
+  // notes/equations.md: under the mean reading some pixel has r >= 1, so
   // s_min = 1 and Eq. (10)'s printed (s_i - 1) equals the s_min reading.
   Rng rng(11);
   for (int trial = 0; trial < 50; ++trial) {

@@ -49,8 +49,8 @@ TEST(MetropolisMethods, RaptAndOursWithMhExchangeAgreeWithThePathTracer) {
 }
 
 // RAPT's target is 0/1, for which the published unconditional swap is
-// exact; for the paper's F = M U it is not (equations.md). Measured, not
-// hidden: notes/results-metropolis.md records the figures this prints.
+// exact; for the paper's F = M U it is not (notes/equations.md). Measured, not
+// hidden: notes/metropolis.md records the figures this prints.
 TEST(MetropolisMethods, PublishedExchangeIsExactForRaptAndMeasuredForOurs) {
   ImageMetrics rapt = compare_images(reference(), render(cornell().ctx, settings_for(PhotonShooting::rapt, ExchangeRule::paper, 2), 32));
   EXPECT_LT(worst_channel_deviation(rapt), 0.02);

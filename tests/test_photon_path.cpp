@@ -1,5 +1,5 @@
-// Photon paths as functions of their uniform vector u (equations.md,
-// "Photon path as a function of its random vector"), and the eye pass.
+// Photon paths as functions of their uniform vector u (notes/equations.md,
+// "Primary sample space"), and the eye pass.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
 // photonshoot trace-rays SCENE.gltf IN.rays OUT.hits: the closest hit of
-// every ray, in the formats of conventions/rays-hits.md, so faster
+// every ray, in the formats of notes/formats.md ("Rays and hits"), so faster
 // implementations can check their tracing against this one.
 #include <cstdio>
 #include <fstream>

@@ -1,6 +1,6 @@
-// The command line's one table of options and defaults (style.md: "one
-// table of defaults, printed with --help and dumped into every run's
-// statistics"), and the parser that reads argv against it. An option a
+// The command line's one table of options and defaults (printed with
+// --help and written into every run's EXR header and statistics; README,
+// "Defaults"), and the parser that reads argv against it. An option a
 // command does not take is an error, as is a value out of its range.
 #pragma once
 

@@ -9,7 +9,7 @@ namespace ps {
 
 struct Hit {
   Real t = kInfinity;   // ray parameter of the hit
-  int32_t triangle = -1;  // triangle number (conventions/rays-hits.md), -1: miss
+  int32_t triangle = -1;  // triangle number (notes/formats.md), -1: miss
   Real b0 = 0, b1 = 0, b2 = 0;  // barycentrics of the hit on the triangle
   Vec3 p;               // hit position from the barycentrics
   Vec3 p_error;         // absolute error bound of p, per axis (pbrt 3.9.4)

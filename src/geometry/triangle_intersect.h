@@ -11,7 +11,7 @@
 // between them. A ray that lies in the triangle's plane (det == 0) misses.
 //
 // Hits are accepted on tmin <= t <= tmax (both inclusive,
-// conventions/rays-hits.md) and only when t is also conservatively greater
+// notes/formats.md, "Rays and hits") and only when t is also conservatively greater
 // than 0 (pbrt's deltaT bound), which rejects a hit on the surface the ray
 // starts from.
 #pragma once

@@ -1,6 +1,6 @@
 // The linear EXR file: the renderer's output of record, and the reference
-// images that error metrics are measured against (style.md: "Linear EXR is
-// the truth; PNG is only a preview").
+// images that error metrics are measured against; the PNG beside it is only
+// a preview (notes/formats.md).
 #pragma once
 
 #include <string>

@@ -9,8 +9,8 @@
 namespace ps {
 
 // The epsilon of relative MSE, d^2 / (ref^2 + eps): it keeps near-black
-// reference pixels from dominating the mean (style.md: "Error metrics state
-// their epsilon"). With 1e-2 a black reference pixel weighs its squared
+// reference pixels from dominating the mean, and is printed with every
+// relMSE (notes/formats.md, "Convergence"). With 1e-2 a black reference pixel weighs its squared
 // error at most 100 times, while lit pixels (radiance ~0.1 and up) are
 // measured nearly relative. format_metrics prints it beside every relMSE so
 // that numbers measured with another epsilon are not mixed up with ours.

@@ -1,4 +1,4 @@
-// The .rays and .hits exchange files (conventions/rays-hits.md): headerless
+// The .rays and .hits exchange files (notes/formats.md, "Rays and hits"): headerless
 // little-endian arrays, 32 bytes per ray (8 float32: origin, direction,
 // tmin, tmax) and 8 bytes per hit (float32 t, int32 triangle).
 #pragma once

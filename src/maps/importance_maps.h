@@ -22,7 +22,7 @@
 namespace ps {
 
 // The paper's values (Sections 3.1, 3.2); the median window is not given
-// (equations.md: 3x3 by default).
+// (notes/equations.md: 3x3 by default).
 struct ImportanceMapSettings {
   double clamp_lo = 0.10, clamp_hi = 0.85;  // "10-85 % of the original range"
   int median_window = 3;                    // for V and for D'
@@ -55,10 +55,11 @@ ImportanceMaps build_importance_maps(const std::vector<HitPoint>& hit_points, in
 
 // M for a hit point in the given pixel: that pixel's m. A pixel that had no
 // hit point when the maps were built (its eye ray escaped, or died in a
-// specular chain) gives 0, so photons landing only near such hit points
-// have F = 0 and do not attract the chain; every valid pixel has
-// m >= clamp_lo > 0 with the paper's settings. A pixel outside the map
-// throws std::out_of_range.
+// specular chain) gives 0 here; every valid pixel has m >= clamp_lo > 0
+// with the paper's settings. The renderer does not call this: it gives
+// such pixels the map's smallest m, never 0, so F > 0 wherever a photon can
+// add light (SppmRenderer::build_maps; notes/equations.md, Eq. (10)).
+// A pixel outside the map throws std::out_of_range.
 double scalar_importance_of_hit_point(const ImportanceMaps& maps, int32_t pixel);
 
 }  // namespace ps

@@ -1,6 +1,6 @@
 // The low-pass median filter of Sections 3.1 and 3.2 ("we further smooth the
 // map with a low-pass median filter"), over image-space maps with holes.
-// The paper gives no window; equations.md: 3x3 by default, configurable.
+// The paper gives no window; notes/equations.md: 3x3 by default, configurable.
 #pragma once
 
 #include "maps/pixel_map.h"

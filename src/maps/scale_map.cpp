@@ -44,7 +44,7 @@ ScaleMap scale_map(const PixelMap& density, double delta, double k, RhoMid readi
   out.flat = out.rho_mid == 0;
   for (size_t i = 0; i < density.size(); ++i) {
     if (!density.valid[i]) continue;
-    // rho_mid = 0: no information, S = 1 (equations.md).
+    // rho_mid = 0: no information, S = 1 (notes/equations.md, Eq. (9)).
     out.map.value[i] = out.flat ? 1.0 : scale_value(density_ratio(density.value[i], out.rho_mid), delta, k);
     out.map.valid[i] = 1;
   }

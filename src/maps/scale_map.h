@@ -9,7 +9,7 @@ namespace ps {
 
 // Which "average density" rho_mid Eq. (9) divides by, over the valid pixels
 // of the (transformed, filtered) density map. The paper says "the average
-// density"; equations.md reads it as the mean and offers the others.
+// density"; notes/equations.md reads it as the mean and offers the others.
 enum class RhoMid {
   mean,       // sum / count (default)
   median,     // median_in_place: mean of the two middles for an even count
@@ -28,7 +28,7 @@ struct ScaleMap {
   double rho_mid = 0;
   // rho_mid = 0 (no photon reached a visible point, or, under the median
   // reading, none reached most of them): r is undefined and S = 1 on every
-  // valid pixel, so M = V (equations.md). The caller warns.
+  // valid pixel, so M = V (notes/equations.md, Eq. (9)). The caller warns.
   bool flat = false;
 };
 

@@ -14,7 +14,7 @@ namespace ps {
 // Eq. (8) per pixel, before any post-processing: pixel p's value is
 //   I(x) = (1 / (pi d^2)) * sum of I_j over the hit points j within d of x,
 // x the hit point of pixel p, I_j = hit_point_importance(beta_j) (Eqs. (6),
-// (7)), d = R_0 (equations.md). Neighbours are found in world space with
+// (7)), d = R_0 (notes/equations.md). Neighbours are found in world space with
 // HitPointKdTree::for_each_within (closed ball, distances in Real: d is
 // rounded to Real for the search, the 1/(pi d^2) is in double); x counts
 // itself. Pixels without a hit point are invalid.

@@ -1,5 +1,5 @@
 // The primary-sample-space mutation of the Metropolis photon shooting
-// (Section 4.1; equations.md, "Mutation and its adaptation", after RAPT):
+// (Section 4.1; notes/equations.md, "Mutation", after RAPT):
 // every coordinate moves,
 //   u'_j = u_j +/- xi_j^(1/d + 1),  sign +/- with probability 1/2,  wrapped into [0,1),
 // xi_j uniform in [0,1), d the (adapted) mutation size. The displacement on

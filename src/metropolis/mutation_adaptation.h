@@ -1,5 +1,5 @@
 // The adaptive mutation size d of Section 4.1 (adaptive Metropolis
-// sampling, after RAPT; equations.md, "Mutation and its adaptation"):
+// sampling, after RAPT; notes/equations.md, "Adaptation of the mutation size"):
 // d starts at 1 and after each mutation
 //   d <- clamp(d + (A - 0.234) / m, 1e-4, 1e3),  A = accepted / m,
 // m counting the mutations so far. The formula is adapted_mutation_size in

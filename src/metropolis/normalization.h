@@ -1,11 +1,12 @@
 // The normalization factor f of the contribution function F = M U / f,
-// Eq. (11) (Section 3.3; equations.md, "(11) Normalization"):
+// Eq. (11) (Section 3.3; notes/equations.md, Eq. (11)):
 //   f ~ (1/n) sum over n uniform photon paths of M(p_i) U(p_i),
 // invisible paths (U = 0) counting 0. The samples are the uniform companion
-// paths that every Metropolis step traces anyway, plus those of the UPS
-// preprocessing passes.
+// paths that every Metropolis step traces anyway, and only those: the UPS
+// preprocessing passes run before M exists, and the first-state search
+// stops at a visible path (its mean would be biased).
 //
-// Two modes (equations.md: "offer both, default to the paper's"):
+// Two modes, the paper's the default (notes/equations.md, Eq. (11)):
 //  - frozen: the paper's; f is fixed when the caller ends its 10th
 //    iteration ("We compute f in the first several iterations (10
 //    iterations in this paper)"). Later samples do not change it.
@@ -15,7 +16,7 @@
 // is then "not yet available". A frozen estimate whose f is still 0 when its
 // iterations are over keeps gathering and freezes at the end of the first
 // iteration with f > 0; how long to wait before giving up is the caller's
-// documented limit (equations.md: "stop with a clear error naming the scene").
+// documented limit, then a clear error naming the scene (notes/equations.md).
 #pragma once
 
 #include <cstdint>

@@ -3,7 +3,7 @@
 // u in [0,1)^D whose states should follow F, fed by a companion chain of
 // independent uniform paths (replica exchange, Section 4.1), with the
 // adaptive mutation of mutation.h for the steps where the uniform path is
-// invisible. Readings: equations.md, "Metropolis sampling (Section 4)".
+// invisible. Readings: notes/equations.md, "Replica exchange".
 //
 // Path is the caller's type with at least
 //   std::vector<Real> u;   // the D primary sample numbers
@@ -113,8 +113,8 @@ class ReplicaExchangeChain {
   //    most max_tries; false if none had F > 0 (then the chain stays
   //    uninitialized and step() throws).
   //  resample_count = K > 1: draws exactly K uniform paths and picks one with
-  //    probability F_k / sum F (equations.md: "resampling of the first state
-  //    from K uniform paths in proportion to M * U"); false if all F = 0.
+  //    probability F_k / sum F (notes/equations.md, "Replica exchange": the
+  //    first state resampled from K uniform paths by M * U); false if all F = 0.
   //    max_tries must be >= K: it bounds the evaluated paths in both modes.
   // resample_count < 1 or max_tries < resample_count: std::invalid_argument.
   template <class Eval>
@@ -191,8 +191,8 @@ class ReplicaExchangeChain {
   }
 
   // Re-evaluates the current state (SPPM re-traces the hit points every
-  // pass: equations.md asks to "re-evaluate the current chain state against
-  // the new hit points at the start of each pass"). If F dropped to 0, the
+  // pass, so the state is judged against the new hit points at the start of
+  // each pass: notes/equations.md, "Replica exchange"). If F dropped to 0, the
   // next proposal with F > 0 is accepted under both rules and both moves,
   // because acceptance_probability(0, F' > 0) = 1 (paper/metropolis_equations.h).
   // Until then current().F is 0: such a state deposits no photon within any

@@ -1,9 +1,9 @@
 // The seed paper's map equations (Sections 3.1-3.3, Eqs. (6)-(10)) and the
 // unnumbered steps between them (the clamp of the importance map, the photon
 // density and its power law), one small function per formula. The maps in
-// src/maps/ apply them pixel by pixel. Readings and degenerate cases follow
-// /work/shared/paper/equations.md ("equations.md" below); notes/equations.md
-// maps every equation to its function and its tests.
+// src/maps/ apply them pixel by pixel. Readings and degenerate cases:
+// notes/equations.md, which also maps every equation to its function and
+// its tests.
 //
 // Convention: "Eq. (n)" is the seed paper's numbering; everything is double.
 // A bad parameter or an argument outside an equation's domain (only a
@@ -35,13 +35,13 @@ double hit_point_importance(const Rgb& throughput, double W_e = 1);
 // Eq. (8), Section 3.1: the importance as an area density at hit point x,
 //   I(x) = (1 / (pi d^2)) * sum_{j=1}^{K} I_j,
 // importance_sum the sum of I_j over the K hit points within distance d of x
-// (x itself included), d = R_0, the initial photon radius (equations.md).
-// d <= 0 or non-finite is a parameter error (equations.md: "d = 0 is an error
-// in the parameters, reported as such"): std::invalid_argument.
+// (x itself included), d = R_0, the initial photon radius (notes/equations.md).
+// d <= 0 or non-finite is a parameter error, reported as such, not an empty
+// map (notes/equations.md, Eq. (8)): std::invalid_argument.
 double importance_density(double importance_sum, double d);
 
 // The clamp after Eq. (8) (Section 3.1, "clamped between a new bound (we use
-// 10-85 % of the original range)"), read as in equations.md:
+// 10-85 % of the original range)"), read as in notes/equations.md:
 //   v_n = (v - v_min) / (v_max - v_min), then clamped to [lo, hi],
 // v_min, v_max the extremes of the map over its pixels with a hit point.
 // Degenerate: v_max == v_min, a constant map: there is no range to normalize
@@ -54,7 +54,7 @@ double clamped_normalized_importance(double v, double v_min, double v_max, doubl
 // The clamp's bounds, fractions of the range: 0 <= lo <= hi <= 1.
 void check_clamp_bounds(double lo, double hi);
 
-// The photon density map D (Section 3.2, equations.md): per pixel, the
+// The photon density map D (Section 3.2, notes/equations.md): per pixel, the
 // photons accumulated at its hit point over the gather disc's area,
 //   D = N / (pi R^2),
 // N and R the pixel's SPPM statistics (Eqs. (1), (13)) after the UPS passes.
@@ -73,7 +73,7 @@ void check_density_exponent(double exponent);
 
 // Eq. (9)'s argument: r = rho / rho_mid, rho the pixel's (transformed,
 // filtered) density, rho_mid the map's middle density (scale_map.h). The map
-// handles rho_mid = 0 itself (equations.md: "S = 1 everywhere"), so here
+// handles rho_mid = 0 itself (S = 1 everywhere, notes/equations.md), so here
 // rho >= 0 and rho_mid > 0, both finite, are required.
 double density_ratio(double rho, double rho_mid);
 
@@ -82,7 +82,7 @@ double density_ratio(double rho, double rho_mid);
 //   s = exp(1 - r)         if delta < r <= 1
 //   s = 1 + k exp(1 - r)   if r <= delta,
 // delta and k user parameters (0.3 and 4 in the paper). s >= 1 everywhere
-// and s = 1 exactly for r >= 1. Note the jump at r = delta (equations.md):
+// and s = 1 exactly for r >= 1. Note the jump at r = delta (notes/equations.md):
 // exp(0.7) = 2.0138 just above, 1 + 4 exp(0.7) = 9.0550 at delta.
 // Requires r >= 0 finite and valid parameters (check_scale_parameters).
 double scale_value(double r, double delta, double k);
@@ -93,7 +93,7 @@ void check_scale_parameters(double delta, double k);
 //   m_i = v_i + (v_max - v_i) * (s_i - s_min) / (s_max - s_min),
 // v the clamped, filtered visual importance map V, s the scale map S, v_max
 // the largest v, s_min and s_max the extremes of S. The paper prints
-// (s_i - 1); equations.md reads it as (s_i - s_min): only then does m stay in
+// (s_i - 1); notes/equations.md reads it as (s_i - s_min): only then does m stay in
 // [v_i, v_max] as the text claims, and both agree whenever s_min = 1, which
 // every rho_mid reading of the scale map guarantees (scale_map.h).
 // Degenerate: s_max == s_min (all pixels alike) is 0/0; m_i = v_i.

@@ -22,7 +22,7 @@ double acceptance_probability(double F_current, double F_proposed) {
   check_target_value(F_proposed, "F(P')");
   if (F_proposed == 0) return 0;
   // Only a re-evaluated state can have F(P) = 0: the first visible proposal
-  // must be taken (equations.md), the limit of F(P')/F(P) -> inf.
+  // must be taken (notes/equations.md, Eq. (12)), the limit of F(P')/F(P) -> inf.
   if (F_current == 0) return 1;
   return std::min(1.0, F_proposed / F_current);  // Eq. (12)
 }

@@ -34,7 +34,7 @@ double ppm_radius_update(double R_i, double N_i, double M_i, double alpha) {
   check_alpha(alpha, "Eq. (2)");
   if (N_i < 0 || M_i < 0) throw std::invalid_argument("Eq. (2): photon counts must be >= 0");
   double all = N_i + M_i;
-  if (all == 0) return R_i;  // 0/0: no photon ever, no information (equations.md)
+  if (all == 0) return R_i;  // 0/0: no photon ever, no information (notes/equations.md)
   return R_i * std::sqrt((N_i + alpha * M_i) / all);  // Eq. (2)
 }
 

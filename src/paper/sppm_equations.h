@@ -1,8 +1,7 @@
 // The seed paper's SPPM statistics (Section 3, Eqs. (1)-(5); Section 4.3,
 // Eq. (13)) and the standard SPPM radiance estimate, one small function per
-// equation. Readings and degenerate cases follow
-// ../shared/paper/equations.md (quoted as "equations.md" below);
-// notes/equations.md maps every equation to its function and its tests.
+// equation. Readings and degenerate cases: notes/equations.md, which also
+// maps every equation to its function and its tests.
 //
 // Convention: "Eq. (n)" is the seed paper's numbering. Iterations are
 // 1-based (i = 1 is the first pass), as in Knaus and Zwicker, so that
@@ -30,10 +29,10 @@ namespace ps {
 // landed within R_i(S) of this iteration's hit point x_i. M_i = 0 leaves N.
 double accumulated_photon_count(double N_i, double M_i, double alpha);
 
-// Eq. (2), the PPM rule (Hachisuka et al. 2008), read as in equations.md:
+// Eq. (2), the PPM rule (Hachisuka et al. 2008), read as in notes/equations.md:
 //   R_{i+1}(S) = R_i(S) * sqrt( (N_i(S) + alpha M_i) / (N_i(S) + M_i) ).
-// Degenerate: N_i = M_i = 0 is 0/0; "the radius must then stay unchanged (no
-// photon, no information)", so R_i is returned. N_i, M_i must be >= 0.
+// Degenerate: N_i = M_i = 0 is 0/0; no photon, no information: the radius
+// stays unchanged, so R_i is returned. N_i, M_i must be >= 0.
 double ppm_radius_update(double R_i, double N_i, double M_i, double alpha);
 
 // The area ratio of Eq. (13): R_{i+1}^2 / R_i^2 = (i + alpha) / (i + 1),
@@ -52,8 +51,8 @@ double kz_radius_update(double R_i, int64_t i, double alpha);
 // It decays like n^{-(1 - alpha)/2} and never reaches 0. n >= 1.
 double kz_radius_closed_form(double R_1, int64_t n, double alpha);
 
-// Radius floor (equations.md, Eq. (4): "the radius is bounded below by a
-// positive floor"), as a fraction of the initial radius R_0.
+// Radius floor (notes/equations.md, "Radius floor"; it keeps Eq. (4)'s
+// R_i > 0), as a fraction of the initial radius R_0.
 // 1e-6 never binds in a real run: Eq. (13) reaches R_0 * 1e-6 only after
 // about 10^40 iterations (R_n / R_1 ~ n^{-0.15}), and the PPM rule shrinks
 // no faster. Yet it keeps R^2 (and pi R^2 in the radiance estimate) far
@@ -73,9 +72,9 @@ double floor_radius(double R, double R_floor);
 // with the path's weight inv_F = 1 / F(P) (UPS: 1; RAPT: visible uniform
 // paths / all uniform paths; the paper: f / (M(P) U(P))). The caller sums
 // these over the M_i photons of the iteration, and multiplies the sum once
-// by the eye path's throughput up to the hit point (equations.md, Eq. (3));
+// by the eye path's throughput up to the hit point (notes/equations.md, Eq. (3));
 // that product is the phi_i given to update_pixel_statistics.
-// A chain state always has F(P) > 0 (equations.md, Eq. (5): "assert it"),
+// A chain state always has F(P) > 0 (notes/equations.md, Eq. (5)),
 // so inv_F must be finite and > 0; anything else throws std::logic_error.
 inline Rgb photon_flux_contribution(const Rgb& f_r, const Rgb& phi_p, double inv_F) {
   if (!(inv_F > 0) || !std::isfinite(inv_F))
@@ -84,7 +83,7 @@ inline Rgb photon_flux_contribution(const Rgb& f_r, const Rgb& phi_p, double inv
 }
 
 // Eq. (4): tau_{i+1}(S) = (tau_i(S) + phi_i) * (R_{i+1}(S) / R_i(S))^2,
-// the ratio taken before squaring (equations.md). R_i > 0 is required (the
+// the ratio taken before squaring (notes/equations.md). R_i > 0 is required (the
 // radius floor guarantees it); R_i <= 0 throws std::logic_error.
 Rgb shared_flux_update(const Rgb& tau_i, const Rgb& phi_i, double R_next, double R_i);
 
@@ -95,7 +94,7 @@ Rgb shared_flux_update(const Rgb& tau_i, const Rgb& phi_i, double R_next, double
 // negative values throw std::invalid_argument.
 Rgb sppm_radiance(const Rgb& tau, double R, double N_paths);
 
-// Initial gather radius R_0 (equations.md, "visibility radius"): four pixel
+// Initial gather radius R_0 (notes/equations.md, "Initial radius"): four pixel
 // footprints, R_0 = 4 * (mean extent of the hit points' bounding box) /
 // sqrt(pixels), the default of LuxRender's SPPM. It is also the fixed
 // visibility radius r_vis of Section 4.3 and the d of Eq. (8).

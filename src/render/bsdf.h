@@ -41,7 +41,7 @@ inline Vec3 reflect(const Vec3& w, const Vec3& n) { return n * (2 * dot(w, n)) -
 
 // Samples the next direction from three uniform numbers (u_lobe picks the
 // glass lobe; u1 u2 the diffuse direction), as the fixed photon-path layout
-// of equations.md requires: every number always drives the same decision.
+// of notes/equations.md requires: every number always drives the same decision.
 // Returns false when no direction can be sampled (a grazing arrival exactly
 // in the surface plane), which ends the path.
 bool sample_bsdf(const Material& m, const Vec3& ng, const Vec3& wo, Real u_lobe, Real u1, Real u2,

@@ -1,6 +1,6 @@
 // The scene's emitters as a table of emitting triangles, chosen in
-// proportion to their power (the photon pass's u0, equations.md "Photon
-// path as a function of its random vector"; the path tracer's light choice).
+// proportion to their power (the photon pass's u0, notes/equations.md
+// "Primary sample space"; the path tracer's light choice).
 //
 // A diffuse emitter of radiance L_e and area A emits power pi * A * L_e per
 // emitting side; luminance of that power is the selection weight.

@@ -17,7 +17,7 @@ const char* const kSpecular = "KHR_materials_specular";
 
 // Read (emissive strength, transmission, ior) or accepted as harmless
 // (volume: its thickness only matters for thin-walled rendering; specular:
-// Blender writes it on every diffuse material, scenes.md).
+// Blender's glTF exporter writes it on every diffuse material).
 bool is_handled_extension(const std::string& name) {
   return name == kEmissiveStrength || name == kTransmission || name == kIor || name == kVolume ||
          name == kSpecular;
@@ -116,8 +116,8 @@ Rgb base_colour(const MaterialSource& src) {
   return c;
 }
 
-// Radiance L_e = emissiveFactor * emissiveStrength (scenes.md: only the
-// product is meaningful).
+// Radiance L_e = emissiveFactor * emissiveStrength (only the product is
+// meaningful: exporters split it between the two as they like).
 Rgb emission(const MaterialSource& src) {
   const std::vector<double>& f = src.gltf.emissiveFactor;
   if (f.size() != 3) throw src.error("emissiveFactor does not have 3 components");

@@ -1,5 +1,5 @@
-// glTF materials mapped to the models of scene/material.h, following
-// ../shared/scenes.md "Materials":
+// glTF materials mapped to the models of scene/material.h (README,
+// "Limitations"):
 //   metallicFactor >= 0.5          -> Mirror, base colour as reflectance
 //   else transmissionFactor >= 0.5 -> Glass, ior from KHR_materials_ior
 //   else                           -> Diffuse, base colour as albedo

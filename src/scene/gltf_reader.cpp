@@ -196,7 +196,7 @@ std::vector<uint32_t> primitive_corners(const SceneBuilder& b, const tinygltf::P
 }
 
 // Zero area in world space, or an area float cannot represent: such a
-// triangle keeps its number but is not traced (rays-hits.md).
+// triangle keeps its number but is not traced (notes/formats.md).
 bool is_degenerate(const Triangle& t) {
   Vec3 n = triangle_normal(t);
   return !is_finite(n) || (n.x == 0 && n.y == 0 && n.z == 0);
@@ -281,7 +281,7 @@ std::string reached_twice(const std::vector<int>& parent_of, int node, int via, 
 }
 
 // Depth first, pre-order, roots and children in the order listed
-// (rays-hits.md "Triangle numbering"). An explicit stack, so a deep
+// (notes/formats.md, "Rays and hits"). An explicit stack, so a deep
 // hierarchy cannot overflow the call stack; each node is visited at most
 // once, so a cycle ends in an error rather than a hang.
 void walk_scene(SceneBuilder& b, int scene_index) {

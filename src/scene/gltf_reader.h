@@ -1,6 +1,6 @@
-// glTF 2.0 reader (tinygltf from Debian) following ../shared/scenes.md:
+// glTF 2.0 reader (tinygltf from Debian) following the glTF 2.0 specification:
 // default scene, node hierarchy and transforms, mode-4 triangles numbered as
-// in conventions/rays-hits.md, sparse accessors applied, perspective
+// in notes/formats.md, sparse accessors applied, perspective
 // cameras in node order, materials mapped to diffuse / mirror / glass /
 // emitter. Everything tinygltf does not check (ranges, finiteness, index
 // types, dangling indices, required extensions) is checked here.

@@ -1,5 +1,5 @@
 // The scene as every stage sees it: world-space triangles numbered as in
-// conventions/rays-hits.md, one material each, the cameras and the warnings
+// notes/formats.md, one material each, the cameras and the warnings
 // the reader produced. Plain data; the BVH is built beside it (geometry/bvh.h).
 #pragma once
 

@@ -1,5 +1,5 @@
 // Kd-tree over one iteration's SPPM hit points, each with its own gather
-// radius (Mitsuba's point kd-tree shape, style.md; pbrt's SPPM asks the same
+// radius (Mitsuba's point kd-tree shape; pbrt's SPPM asks the same
 // questions of a hash grid).
 //
 // Nodes live in one array in depth-first order: a node's first child

@@ -27,7 +27,7 @@ namespace ps {
 enum class PhotonShooting { ups, rapt, ours };
 
 struct MetropolisSettings {
-  ExchangeRule exchange = ExchangeRule::paper;          // as published (equations.md: biased for F = M U)
+  ExchangeRule exchange = ExchangeRule::paper;          // as published (notes/equations.md: biased for F = M U)
   NormalizationMode normalization = NormalizationMode::frozen;  // f frozen after 10 iterations (paper)
   int normalization_iterations = kNormalizationIterations;
   int initial_candidates = 1;      // 1: the first visible uniform path (paper); K > 1: resampled by F among K

@@ -15,7 +15,7 @@ void trace_photon_path(const RenderContext& ctx, const Real* u, int max_depth, P
 
   // Emission: a diffuse emitter of radiance L_e and area A, chosen with
   // probability p_l, starts the photon with flux L_e * pi * A * sides / p_l
-  // (cosine / (pdf_area * pdf_direction), equations.md).
+  // (cosine / (pdf_area * pdf_direction), notes/equations.md).
   EmitterPoint e = sample_emitter_point(ctx.scene, ctx.emitters, double(u[0]), u[1], u[2]);
   const Material& light = ctx.scene.material(e.hit.triangle);
   Real u_dir = u[3];

@@ -1,6 +1,6 @@
 // A photon path as a deterministic function of a fixed-length vector of
 // uniform numbers u in [0,1)^D (the primary sample space of Section 4.1,
-// laid out as in equations.md):
+// laid out as in notes/equations.md):
 //   u[0]        the emitter, chosen by power
 //   u[1] u[2]   the point on it, uniform by area
 //   u[3] u[4]   the cosine-weighted direction (u[3] also picks the side of

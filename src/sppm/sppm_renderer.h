@@ -1,5 +1,5 @@
 // Stochastic progressive photon mapping (Section 3), one iteration at a
-// time, as the paper's phases (pbrt's shape, style.md):
+// time, as the paper's phases (pbrt's shape):
 //   1. eye pass: hit points, emission seen directly      (sppm/eye_pass)
 //   2. kd-tree over the hit points with their radii      (sppm/hit_point_kdtree)
 //   3. photon pass: trace paths, record their photons    (sppm/photon_path, photon_gather)
@@ -9,7 +9,7 @@
 // paper's method first runs UPS passes, builds its maps from them
 // (maps/importance_maps.h) and pools those passes into the image:
 // each kind of pass keeps its own flux sum tau, both shrunk by Eq. (4),
-// combined over the total N_paths at display time (equations.md).
+// combined over the total N_paths at display time (notes/equations.md).
 #pragma once
 
 #include <cstdint>
@@ -34,7 +34,7 @@ struct SppmSettings {
   double alpha = 0.7;            // paper, Section 5
   int max_depth = 16;            // surface hits per photon path, specular bounces per eye path
   uint64_t seed = 1;
-  double initial_radius = 0;     // R_0; 0: four pixel footprints (equations.md)
+  double initial_radius = 0;     // R_0; 0: four pixel footprints (notes/equations.md)
   RadiusRule radius_rule = RadiusRule::kz;  // Eq. (13), as the paper renders
   PhotonShooting shooting = PhotonShooting::ups;
   MetropolisSettings metropolis;            // rapt and ours

@@ -7,7 +7,7 @@
 #
 # Methods: ups (uniform shooting), rapt, ours-paper (the paper's method with
 # its published exchange), ours-mh (with the exchange that keeps F
-# invariant; equations.md, Section 4.1). RAPT's target is 0/1, where both
+# invariant; notes/equations.md, "Replica exchange"). RAPT's target is 0/1, where both
 # exchanges are the same rule, so it runs once.
 #
 # Variants:

@@ -77,7 +77,7 @@ END {
   print "# Table 1 as measured"
   print ""
   print "Share of visible photon paths, mean over seeds (min-max in %). Two definitions"
-  print "(the paper does not define it for the Markov chain methods; equations.md):"
+  print "(the paper does not define it for the Markov chain methods; notes/equations.md):"
   print ""
   print "- **recorded, all**: recorded paths with a photon counted at some hit point within"
   print "  its *current* gather radius, over every pass (`visible_share`; the paper'\''s method"
