@@ -65,6 +65,9 @@ add_test(NAME CornellReference32
           --max-depth 16 --seed 99 --quiet --out ${CMAKE_BINARY_DIR}/test-data/cornell_pt_32.exr)
 set_tests_properties(CornellReference32 PROPERTIES FIXTURES_SETUP cornell_reference)
 
+# No tracked file outside notes/results/ names a path outside the repository.
+add_test(NAME StandaloneCheck COMMAND bash ${CMAKE_SOURCE_DIR}/tests/standalone_check.sh ${CMAKE_SOURCE_DIR})
+
 # Tools for the tests' scripts (tests/pixel_hashes.sh): never run by ctest.
 add_executable(pixel_hash tests/tools/pixel_hash.cpp)
 target_link_libraries(pixel_hash PRIVATE photonshoot_core)
