@@ -47,7 +47,6 @@ foreach(test_source ${PHOTONSHOOT_TESTS})
   target_link_libraries(${test_name} PRIVATE photonshoot_core GTest::gtest_main)
   target_compile_definitions(${test_name} PRIVATE
     PHOTONSHOOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    PHOTONSHOOT_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
     PHOTONSHOOT_BINARY="$<TARGET_FILE:photonshoot>"
     GENERATE_SCENES_BINARY="$<TARGET_FILE:generate_scenes>")
   add_dependencies(${test_name} photonshoot generate_scenes)
@@ -68,6 +67,9 @@ set_tests_properties(CornellReference32 PROPERTIES FIXTURES_SETUP cornell_refere
 
 # Every #include of src/ runs down the layers of notes/design.md ("Layers").
 add_test(NAME IncludeOrder COMMAND bash ${CMAKE_SOURCE_DIR}/tests/include_order.sh ${CMAKE_SOURCE_DIR})
+
+# No tracked file outside notes/results/ names a path outside the repository.
+add_test(NAME StandaloneCheck COMMAND bash ${CMAKE_SOURCE_DIR}/tests/standalone_check.sh ${CMAKE_SOURCE_DIR})
 
 # Tools for the tests' scripts (tests/pixel_hashes.sh): never run by ctest.
 add_executable(pixel_hash tests/tools/pixel_hash.cpp)

@@ -22,7 +22,7 @@
 namespace ps {
 
 // The paper's values (Sections 3.1, 3.2); the median window is not given
-// (equations.md: 3x3 by default).
+// (notes/equations.md: 3x3 by default).
 struct ImportanceMapSettings {
   double clamp_lo = 0.10, clamp_hi = 0.85;  // "10-85 % of the original range"
   int median_window = 3;                    // for V and for D'
