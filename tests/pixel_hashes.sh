@@ -21,7 +21,8 @@ done
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-size=(--width 32 --height 24 --seed 7 --quiet)
+size=(--width 32 --height 24)
+seeded=(--seed 7 --quiet)  # every method but eyelight, which reads neither
 sppm=(--iterations 14 --photons 1500)
 chain=(--initial-state 1)
 ours=(--preprocess-passes 2 --delta 0.3 --k 4 --rho-mid mean --median-window 3 --visibility-radius 0)
@@ -34,18 +35,18 @@ run() {  # run NAME SCENE ARGS...: renders into $work/NAME.exr
 }
 
 for scene in door darkroom cornell; do
-  run "${scene}_pt" "$scene" --method pt --spp 4
+  run "${scene}_pt" "$scene" --method pt "${seeded[@]}" --spp 4
   run "${scene}_eyelight" "$scene" --method eyelight
-  run "${scene}_ups" "$scene" --method ups "${sppm[@]}"
+  run "${scene}_ups" "$scene" --method ups "${seeded[@]}" "${sppm[@]}"
   for exchange in paper mh; do
-    run "${scene}_rapt_$exchange" "$scene" --method rapt "${sppm[@]}" "${chain[@]}" --exchange "$exchange"
+    run "${scene}_rapt_$exchange" "$scene" --method rapt "${seeded[@]}" "${sppm[@]}" "${chain[@]}" --exchange "$exchange"
     for normalization in frozen running; do
-      run "${scene}_ours_${exchange}_$normalization" "$scene" --method ours "${sppm[@]}" "${chain[@]}" \
+      run "${scene}_ours_${exchange}_$normalization" "$scene" --method ours "${seeded[@]}" "${sppm[@]}" "${chain[@]}" \
         "${ours[@]}" --exchange "$exchange" --normalization "$normalization"
     done
   done
 done
-run cornell_ups_ppm cornell --method ups "${sppm[@]}" --radius-rule ppm
+run cornell_ups_ppm cornell --method ups "${seeded[@]}" "${sppm[@]}" --radius-rule ppm
 
 # trace-rays: 2000 rays from inside the Cornell box, fixed by a linear
 # congruential sequence (perl, part of every Debian system).
@@ -60,6 +61,6 @@ perl -e '
 "$hash" "$work/cornell.hits" | sed "s|$work/||"
 
 # One dump: ours on the Door (hit points, R, N, tau, photon distribution, maps).
-"$bin" render scenes/door.gltf "${size[@]}" --method ours "${sppm[@]}" "${chain[@]}" "${ours[@]}" \
+"$bin" render scenes/door.gltf "${size[@]}" --method ours "${seeded[@]}" "${sppm[@]}" "${chain[@]}" "${ours[@]}" \
   --exchange mh --normalization running --dump "$work/dump" --out "$work/door_dump.exr" > /dev/null
 (cd "$work" && find dump -type f | LC_ALL=C sort | while read -r f; do "$OLDPWD/$hash" "$f"; done)

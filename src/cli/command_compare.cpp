@@ -14,10 +14,10 @@ int run_compare(const Args& args) {
   Image test = read_exr(args.positional[1]);
   ImageMetrics m = compare_images(reference, test);
   std::fputs(format_metrics(m).c_str(), stdout);
-  if (args.has("--diff")) {
+  if (args.has(option::diff)) {
     Image diff = difference_image(reference, test);
-    write_exr(args.text("--diff"), diff);
-    write_png_preview(preview_path_for(args.text("--diff")), diff, 0.0);
+    write_exr(args.text(option::diff), diff);
+    write_png_preview(preview_path_for(args.text(option::diff)), diff, 0.0);
   }
   return 0;
 }

@@ -51,12 +51,23 @@ struct MethodResult {
   JsonObject timings;
 };
 
-MethodResult render_pt(const RenderContext& ctx, const Args& args) {
+// What pt and the SPPM methods share, read once.
+struct PathOptions {
+  uint64_t seed;
+  int max_depth;
+  bool quiet;
+};
+
+PathOptions path_options_from(const Args& args) {
+  return {uint64_t(args.integer(option::seed)), int(args.integer(option::max_depth)), args.flag(option::quiet)};
+}
+
+MethodResult render_pt(const RenderContext& ctx, const Args& args, const PathOptions& path) {
   PathTracerSettings pt;
-  pt.spp = int(args.integer("--spp", 1, 1 << 24));
-  pt.max_depth = int(args.integer("--max-depth", 0, 1024));
-  pt.seed = uint64_t(args.integer("--seed", 0, (1LL << 62)));
-  pt.quiet = args.flag("--quiet");
+  pt.spp = int(args.integer(option::spp));
+  pt.max_depth = path.max_depth;
+  pt.seed = path.seed;
+  pt.quiet = path.quiet;
   PathTracerStats s;
   MethodResult r;
   r.image = render_path_traced(ctx, pt, &s);
@@ -64,31 +75,30 @@ MethodResult render_pt(const RenderContext& ctx, const Args& args) {
   return r;
 }
 
-// Every SPPM parameter from the command line, checked.
-SppmSettings sppm_settings_from(const Args& args) {
+// Every SPPM parameter the method reads from the command line (checked
+// against the table by parse_args); the others keep the table's defaults.
+SppmSettings sppm_settings_from(const Args& args, const PathOptions& path) {
   SppmSettings sppm;
-  sppm.photons_per_pass = args.integer("--photons", 1, 1LL << 32);
-  sppm.alpha = args.real("--alpha", 1e-6, 1.0);
-  sppm.max_depth = int(args.integer("--max-depth", 1, 1024));
-  sppm.seed = uint64_t(args.integer("--seed", 0, (1LL << 62)));
-  sppm.initial_radius = args.real("--radius", 0, 1e30);
-  sppm.radius_rule = args.choice("--radius-rule", {"kz", "ppm"}) == "kz" ? RadiusRule::kz : RadiusRule::ppm;
-  const std::string method = args.text("--method");
-  sppm.shooting = method == "ups" ? PhotonShooting::ups : method == "rapt" ? PhotonShooting::rapt : PhotonShooting::ours;
-  sppm.metropolis.exchange = args.choice("--exchange", {"paper", "mh"}) == "paper" ? ExchangeRule::paper : ExchangeRule::mh;
-  sppm.metropolis.normalization = args.choice("--normalization", {"frozen", "running"}) == "frozen"
-                                      ? NormalizationMode::frozen
-                                      : NormalizationMode::running;
-  sppm.metropolis.initial_candidates = int(args.integer("--initial-state", 1, 1 << 20));
-  sppm.preprocess_passes = int(args.integer("--preprocess-passes", 0, 1 << 20));
-  sppm.visibility_radius = args.real("--visibility-radius", 0, 1e30);
-  sppm.maps.delta = args.real("--delta", 1e-9, 1.0);
-  sppm.maps.k = args.real("--k", 0, 1e6);
-  sppm.maps.median_window = int(args.integer("--median-window", 1, 99));
-  if (sppm.maps.median_window % 2 == 0)
-    throw InputError("--median-window: " + std::to_string(sppm.maps.median_window) + " is even; the window needs a centre pixel");
-  const std::string rho_mid = args.choice("--rho-mid", {"mean", "median", "midrange"});
-  sppm.maps.rho_mid = rho_mid == "mean" ? RhoMid::mean : rho_mid == "median" ? RhoMid::median : RhoMid::mid_range;
+  sppm.photons_per_pass = args.integer(option::photons);
+  sppm.alpha = args.real(option::alpha);
+  sppm.max_depth = path.max_depth;
+  sppm.seed = path.seed;
+  sppm.initial_radius = args.real(option::radius);
+  sppm.radius_rule = args.choice<RadiusRule>(option::radius_rule);
+  sppm.visibility_radius = args.real(option::visibility_radius);
+  sppm.shooting = args.method == kUps ? PhotonShooting::ups : args.method == kRapt ? PhotonShooting::rapt : PhotonShooting::ours;
+  if (args.method & kChainMethods) {
+    sppm.metropolis.exchange = args.choice<ExchangeRule>(option::exchange);
+    sppm.metropolis.initial_candidates = int(args.integer(option::initial_state));
+  }
+  if (args.method == kOurs) {
+    sppm.metropolis.normalization = args.choice<NormalizationMode>(option::normalization);
+    sppm.preprocess_passes = int(args.integer(option::preprocess_passes));
+    sppm.maps.delta = args.real(option::delta);
+    sppm.maps.k = args.real(option::k);
+    sppm.maps.median_window = int(args.integer(option::median_window));
+    sppm.maps.rho_mid = args.choice<RhoMid>(option::rho_mid);
+  }
   return sppm;
 }
 
@@ -146,20 +156,21 @@ JsonObject sppm_counters(const SppmRenderer& renderer) {
   return c;
 }
 
-MethodResult render_sppm(const RenderContext& ctx, const Args& args, const std::string& scene_path) {
-  const SppmSettings sppm = sppm_settings_from(args);
+MethodResult render_sppm(const RenderContext& ctx, const Args& args, const PathOptions& path,
+                         const std::string& scene_path) {
+  const SppmSettings sppm = sppm_settings_from(args, path);
   ProgressiveRunSettings run;
-  run.iterations = args.integer("--iterations", 0, 1LL << 40);
-  run.seconds = args.real("--seconds", 0, 1e9);
+  run.iterations = args.integer(option::iterations);
+  run.seconds = args.real(option::seconds);
   if (run.iterations == 0 && run.seconds == 0)
     throw InputError("--iterations 0 needs a time limit (--seconds T > 0), or the render never ends");
-  run.quiet = args.flag("--quiet");
-  run.checkpoint_prefix = output_stem(args.text("--out"));
+  run.quiet = path.quiet;
+  run.checkpoint_prefix = output_stem(args.text(option::out));
   Image reference;
-  if (args.has("--reference")) {
-    reference = read_exr(args.text("--reference"));
+  if (args.has(option::reference)) {
+    reference = read_exr(args.text(option::reference));
     if (reference.width != ctx.width || reference.height != ctx.height)
-      throw InputError(args.text("--reference") + ": reference is " + std::to_string(reference.width) + "x" +
+      throw InputError(args.text(option::reference) + ": reference is " + std::to_string(reference.width) + "x" +
                        std::to_string(reference.height) + ", the render " + std::to_string(ctx.width) + "x" +
                        std::to_string(ctx.height));
     run.reference = &reference;
@@ -172,8 +183,8 @@ MethodResult render_sppm(const RenderContext& ctx, const Args& args, const std::
     throw InputError(scene_path + ": " + e.what());
   }
   for (const std::string& w : renderer.warnings()) std::fprintf(stderr, "%s: warning: %s\n", scene_path.c_str(), w.c_str());
-  if (args.has("--dump")) {
-    const std::string dir = args.text("--dump");
+  if (args.has(option::dump)) {
+    const std::string dir = args.text(option::dump);
     dump_sppm_state(renderer, ctx.width, ctx.height, dir);
     if (renderer.maps()) dump_importance_maps(*renderer.maps(), dir);
     dump_photon_distribution(renderer.photons_per_pixel(), ctx.width, ctx.height, dir + "/photon_distribution");
@@ -197,13 +208,12 @@ MethodResult render_sppm(const RenderContext& ctx, const Args& args, const std::
 
 int run_render(const Args& args) {
   const std::string& scene_path = args.positional[0];
-  const std::string method = args.choice("--method", {"pt", "ups", "rapt", "ours", "eyelight"});
-  const bool sppm = method == "ups" || method == "rapt" || method == "ours";
-  const int width = int(args.integer("--width", 1, 16384));
-  const int height = int(args.integer("--height", 1, 16384));
-  const int camera_index = int(args.integer("--camera", 0, 1 << 20));
-  const double exposure = args.real("--exposure", -64, 64);
-  const std::string out_path = args.text("--out");
+  const std::string method = args.text(option::method);
+  const int width = int(args.integer(option::width));
+  const int height = int(args.integer(option::height));
+  const int camera_index = int(args.integer(option::camera));
+  const double exposure = args.real(option::exposure);
+  const std::string out_path = args.text(option::out);
   if (out_path.empty()) throw InputError("--out: needs a file name");
 
   Timer total;
@@ -220,8 +230,8 @@ int run_render(const Args& args) {
   make_parent_directory(out_path);
   Timer render_timer;
   MethodResult result;
-  if (method == "pt") result = render_pt(ctx, args);
-  else if (sppm) result = render_sppm(ctx, args, scene_path);
+  if (args.method == kPt) result = render_pt(ctx, args, path_options_from(args));
+  else if (args.method & kSppmMethods) result = render_sppm(ctx, args, path_options_from(args), scene_path);
   else result.image = render_eye_light(ctx);
   double render_seconds = render_timer.seconds();
 
@@ -233,7 +243,7 @@ int run_render(const Args& args) {
   std::string png_path = preview_path_for(out_path);
   write_png_preview(png_path, image, exposure);
 
-  if (args.has("--stats")) {
+  if (args.has(option::stats)) {
     JsonObject params;
     for (const auto& [name, value] : args.values) params.add(name.substr(2), value);
     result.counters.add("triangles", uint64_t(scene.triangles.size()))
@@ -244,8 +254,8 @@ int run_render(const Args& args) {
     JsonObject stats;
     stats.add("version", PHOTONSHOOT_VERSION).add("scene", scene_path).add("method", method)
         .add("parameters", params).add("counters", result.counters).add("timings", result.timings);
-    make_parent_directory(args.text("--stats"));
-    write_text_file(args.text("--stats"), stats.str());
+    make_parent_directory(args.text(option::stats));
+    write_text_file(args.text(option::stats), stats.str());
   }
   std::printf("wrote %s and %s (%dx%d, %s, %.2f s)\n", out_path.c_str(), png_path.c_str(), width, height, method.c_str(),
               render_seconds);

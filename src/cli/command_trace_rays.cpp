@@ -28,13 +28,13 @@ int run_trace_rays(const Args& args) {
   double mrays = stats.trace_seconds > 0 ? double(stats.rays) / stats.trace_seconds * 1e-6 : 0.0;
   std::printf("rays: %zu\nhits: %zu\nbuild_seconds: %.6f\ntrace_seconds: %.6f\nmrays_per_second: %.3f\n", stats.rays,
               stats.hits, build_seconds, stats.trace_seconds, mrays);
-  if (args.has("--stats")) {
+  if (args.has(option::stats)) {
     JsonObject o;
     o.add("rays", uint64_t(stats.rays)).add("hits", uint64_t(stats.hits)).add("triangles", uint64_t(scene.triangles.size()))
         .add("build_seconds", build_seconds).add("trace_seconds", stats.trace_seconds).add("mrays_per_second", mrays);
-    std::ofstream out(args.text("--stats"));
+    std::ofstream out(args.text(option::stats));
     out << o.str() << "\n";
-    if (!out) throw RunError(args.text("--stats") + ": cannot write file");
+    if (!out) throw RunError(args.text(option::stats) + ": cannot write file");
   }
   return 0;
 }

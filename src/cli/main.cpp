@@ -2,6 +2,7 @@
 // one line on stderr and the exit status (0 ok, 1 failed run, 2 bad input).
 #include <cstdio>
 #include <exception>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -45,7 +46,13 @@ int main(int argc, char** argv) {
       }
     }
     try {
-      return c.run(ps::parse_args(c.name, rest, c.positional));
+      const ps::Args args = ps::parse_args(c.name, rest, c.positional);
+      const int status = c.run(args);
+      // An option the table says the command reads but it did not: the
+      // table and the code disagree, and the option was silently ignored.
+      const std::vector<std::string> unread = args.unread();
+      if (!unread.empty()) throw std::logic_error(std::string(c.name) + " did not read " + unread.front());
+      return status;
     } catch (const ps::InputError& e) {
       std::fprintf(stderr, "photonshoot %s: %s\n", c.name, e.what());
       return 2;

@@ -4,61 +4,139 @@
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
+#include <stdexcept>
 
 #include "util/error.h"
 
 namespace ps {
 
-const std::vector<OptionSpec>& option_table() {
-  static const std::vector<OptionSpec> table = {
-      {"--method", "NAME", "pt", "render",
-       "pt (path-traced reference); SPPM with ups (uniform photon shooting), rapt, or ours (the paper's method); eyelight (preview)"},
-      {"--spp", "N", "16", "render", "pt: paths per pixel"},
-      {"--iterations", "N", "16", "render", "sppm: iterations (eye pass + photon pass each)"},
-      {"--seconds", "T", "0", "render", "sppm: stop after T seconds of rendering (0: no time limit)"},
-      {"--photons", "N", "50000", "render", "sppm: photon paths per pass (paper: Door 200K, Dark Room 100K, Cornell 50K)"},
-      {"--alpha", "A", "0.7", "render", "sppm: alpha of Eq. (1), (2), (13) (paper: 0.7)"},
-      {"--radius", "R", "0", "render", "sppm: initial radius R_0 in metres (0: four pixel footprints)"},
-      {"--radius-rule", "RULE", "kz", "render", "sppm: kz (Eq. (13), as the paper renders) or ppm (Eq. (2))"},
-      {"--reference", "REF.exr", "", "render", "sppm: write RMSE/relMSE per checkpoint (iterations 1, 2, 4, ...) to OUT.convergence.csv"},
-      {"--dump", "DIR", "", "render", "sppm: dump the last iteration's hit points and the per-pixel statistics (notes/formats.md)"},
-      {"--exchange", "RULE", "paper", "render", "rapt/ours: replica exchange: paper (a visible uniform path becomes the state, as published) or mh (accepted with min(1, F(y)/F(x)))"},
-      {"--normalization", "MODE", "frozen", "render", "ours: f of Eq. (11) frozen after 10 iterations (paper) or running"},
-      {"--initial-state", "K", "1", "render", "rapt/ours: 1: first visible uniform path (paper); K > 1: resampled by F among K uniform paths"},
-      {"--preprocess-passes", "N", "10", "render", "ours: UPS passes before the maps, pooled into the image (paper: 10)"},
-      {"--visibility-radius", "R", "0", "render", "ours: fixed visibility radius r_vis >= R_0 (0: R_0, four pixel footprints; Section 4.3)"},
-      {"--delta", "D", "0.3", "render", "ours: delta of Eq. (9) (paper: 0.3)"},
-      {"--k", "K", "4", "render", "ours: k of Eq. (9) (paper: 4)"},
-      {"--rho-mid", "READING", "mean", "render", "ours: rho_mid of Eq. (9): mean, median or midrange"},
-      {"--median-window", "W", "3", "render", "ours: median filter window of the maps, odd (3: 3x3)"},
-      {"--width", "W", "256", "render", "image width in pixels"},
-      {"--height", "H", "256", "render", "image height in pixels"},
-      {"--seed", "S", "1", "render", "random seed: the same seed and arguments give a bit-identical image"},
-      {"--max-depth", "D", "16", "render", "scattering events per path at most (pt, eye and photon paths)"},
-      {"--camera", "N", "0", "render", "perspective camera of the scene, in node order"},
-      {"--out", "FILE.exr", "out/render.exr", "render", "output EXR; the PNG preview lands beside it"},
-      {"--exposure", "STOPS", "0", "render", "exposure of the PNG preview, in stops"},
-      {"--stats", "FILE.json", "", "render trace-rays", "write counters, timings and every parameter as JSON"},
-      {"--quiet", "", "", "render", "no progress line on stderr"},
-      {"--diff", "FILE.exr", "", "compare", "also write |B - A| per channel as an EXR (and PNG preview)"},
-  };
-  return table;
-}
-
 namespace {
 
-bool takes(const OptionSpec& spec, const std::string& command) {
-  std::istringstream words(spec.commands);
+bool takes(const Option& o, const std::string& command) {
+  std::istringstream words(o.commands);
   std::string w;
   while (words >> w)
     if (w == command) return true;
   return false;
 }
 
-const OptionSpec* find_option(const std::string& name, const std::string& command) {
-  for (const OptionSpec& spec : option_table())
-    if (name == spec.name && takes(spec, command)) return &spec;
+const Option* find_option(const std::string& name, const std::string& command) {
+  for (const Option* o : kOptionTable)
+    if (name == o->name && takes(*o, command)) return o;
   return nullptr;
+}
+
+bool is_number(OptionKind kind) {
+  return kind == OptionKind::integer || kind == OptionKind::odd_integer || kind == OptionKind::real;
+}
+
+// Integers in full; reals in the fewest digits that read back as the same
+// double, so a default's text parses to exactly the settings' default.
+std::string format_number(OptionKind kind, double v) {
+  if (kind != OptionKind::real) return std::to_string(int64_t(v));
+  std::ostringstream s;
+  for (int digits = 1; digits <= 17; ++digits) {
+    s.str("");
+    s.precision(digits);
+    s << v;
+    if (std::strtod(s.str().c_str(), nullptr) == v) break;
+  }
+  return s.str();
+}
+
+// The default as the command line would spell it ("" for none).
+std::string default_text(const Option& o) {
+  if (is_number(o.kind)) return format_number(o.kind, o.number);
+  if (o.kind == OptionKind::choice) return o.choices[size_t(o.number)];
+  return o.text;
+}
+
+std::string method_list(MethodSet methods) {
+  if (methods == kEveryMethod) return "every method";
+  std::string list;
+  for (size_t i = 0; i < kMethodNames.size(); ++i)
+    if (methods & (1u << i)) list += (list.empty() ? "" : " ") + std::string(kMethodNames[i]);
+  return list;
+}
+
+std::string choice_list(const Option& o) {
+  std::string list;
+  for (const char* c : o.choices)
+    if (c) list += (list.empty() ? "" : ", ") + std::string(c);
+  return list;
+}
+
+bool has_two_ranges(const Option& o) { return o.ranges[1].methods != 0; }
+
+// The range that applies to `method` (other commands: the first).
+const OptionRange& range_for(const Option& o, MethodSet method) {
+  for (const OptionRange& r : o.ranges)
+    if (r.methods & method) return r;
+  return o.ranges[0];
+}
+
+std::string range_text(const Option& o, const OptionRange& r) {
+  return "[" + format_number(o.kind, r.lo) + ", " + format_number(o.kind, r.hi) + "]";
+}
+
+// Throws InputError when `value` is not a value of `o` for `method`.
+void check_value(const Option& o, const std::string& value, MethodSet method) {
+  const std::string name = o.name;
+  if (o.kind == OptionKind::choice) {
+    for (const char* c : o.choices)
+      if (c && value == c) return;
+    throw InputError(name + ": unknown value '" + value + "' (" + choice_list(o) + ")");
+  }
+  if (!is_number(o.kind)) return;
+  const OptionRange& r = range_for(o, method);
+  bool inside = false;
+  char* end = nullptr;
+  if (o.kind == OptionKind::real) {
+    double v = std::strtod(value.c_str(), &end);
+    if (value.empty() || *end != '\0' || !std::isfinite(v))
+      throw InputError(name + ": expected a finite number, got '" + value + "'");
+    inside = v >= r.lo && v <= r.hi;
+  } else {
+    errno = 0;
+    long long v = std::strtoll(value.c_str(), &end, 10);
+    if (value.empty() || *end != '\0' || errno == ERANGE)
+      throw InputError(name + ": expected a whole number, got '" + value + "'");
+    inside = v >= int64_t(r.lo) && v <= int64_t(r.hi);  // every bound is a whole double (option_table.h)
+    if (inside && o.kind == OptionKind::odd_integer && v % 2 == 0)
+      throw InputError(name + ": " + value + " is even; it must be odd");
+  }
+  if (!inside) {
+    std::string which;
+    if (has_two_ranges(o)) {
+      for (size_t i = 0; i < kMethodNames.size(); ++i)
+        if (method == (1u << i)) which = std::string(" for --method ") + kMethodNames[i];
+    }
+    throw InputError(name + ": " + value + " is out of range " + range_text(o, r) + which);
+  }
+}
+
+// The help's second line of a row: [default], the values allowed and, for
+// render, the methods that read it.
+std::string values_text(const Option& o, const std::string& command) {
+  std::string s;
+  if (o.kind == OptionKind::flag) {
+    s = "a flag";
+  } else {
+    const std::string d = default_text(o);
+    s = "[" + (d.empty() ? std::string("none") : d) + "]";
+  }
+  if (o.kind == OptionKind::choice) s += " one of " + choice_list(o);
+  if (is_number(o.kind)) {
+    s += o.kind == OptionKind::real ? " a number" : o.kind == OptionKind::odd_integer ? " an odd whole number" : " a whole number";
+    for (const OptionRange& r : o.ranges) {
+      if (!r.methods) continue;
+      if (&r != &o.ranges[0]) s += ",";
+      s += " in " + range_text(o, r);
+      if (has_two_ranges(o)) s += " for " + method_list(r.methods);
+    }
+  }
+  if (takes(option::method, command)) s += "; read by " + method_list(o.methods);
+  return s;
 }
 
 std::string usage_line(const std::string& command) {
@@ -71,85 +149,92 @@ std::string usage_line(const std::string& command) {
 
 }  // namespace
 
-bool Args::has(const std::string& name) const {
-  auto it = values.find(name);
-  return it != values.end() && !it->second.empty();
+const std::string& Args::value_of(const Option& o) const {
+  auto it = values.find(o.name);
+  if (it == values.end())
+    throw std::logic_error(command + " reads " + o.name + ", which the option table does not give it" +
+                           (method ? " for --method " + values.at(option::method.name) : std::string()));
+  read_.insert(o.name);
+  return it->second;
 }
 
-bool Args::flag(const std::string& name) const { return has(name); }
+bool Args::has(const Option& o) const { return !value_of(o).empty(); }
 
-std::string Args::text(const std::string& name) const {
-  auto it = values.find(name);
-  return it == values.end() ? std::string() : it->second;
+bool Args::flag(const Option& o) const { return has(o); }
+
+std::string Args::text(const Option& o) const { return value_of(o); }
+
+int64_t Args::integer(const Option& o) const { return std::strtoll(value_of(o).c_str(), nullptr, 10); }
+
+double Args::real(const Option& o) const { return std::strtod(value_of(o).c_str(), nullptr); }
+
+int Args::choice_index(const Option& o) const {
+  const std::string& v = value_of(o);
+  for (size_t i = 0; i < o.choices.size(); ++i)
+    if (o.choices[i] && v == o.choices[i]) return int(i);
+  throw std::logic_error(std::string(o.name) + ": '" + v + "' is not a choice");
 }
 
-long long Args::integer(const std::string& name, long long lo, long long hi) const {
-  std::string s = text(name);
-  errno = 0;
-  char* end = nullptr;
-  long long v = std::strtoll(s.c_str(), &end, 10);
-  if (s.empty() || *end != '\0' || errno == ERANGE)
-    throw InputError(name + ": expected a whole number, got '" + s + "'");
-  if (v < lo || v > hi)
-    throw InputError(name + ": " + s + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  return v;
-}
-
-double Args::real(const std::string& name, double lo, double hi) const {
-  std::string s = text(name);
-  char* end = nullptr;
-  double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || *end != '\0' || !std::isfinite(v))
-    throw InputError(name + ": expected a finite number, got '" + s + "'");
-  if (v < lo || v > hi) {
-    std::ostringstream msg;
-    msg << name << ": " << s << " is out of range [" << lo << ", " << hi << "]";
-    throw InputError(msg.str());
-  }
-  return v;
-}
-
-std::string Args::choice(const std::string& name, const std::vector<std::string>& choices) const {
-  std::string v = text(name), list;
-  for (const std::string& c : choices) {
-    if (v == c) return v;
-    list += (list.empty() ? "" : ", ") + c;
-  }
-  throw InputError(name + ": unknown value '" + v + "' (" + list + ")");
+std::vector<std::string> Args::unread() const {
+  std::vector<std::string> names;
+  for (const auto& [name, value] : values)
+    if (!read_.count(name)) names.push_back(name);
+  return names;
 }
 
 Args parse_args(const std::string& command, const std::vector<std::string>& argv, size_t positional_count) {
   Args args;
   args.command = command;
-  for (const OptionSpec& spec : option_table())
-    if (takes(spec, command)) args.values[spec.name] = spec.default_value;
+  std::map<std::string, std::string> given;
+  std::vector<const Option*> given_order;
   for (size_t i = 0; i < argv.size(); ++i) {
     const std::string& a = argv[i];
-    if (a.size() > 2 && a.compare(0, 2, "--") == 0) {
-      std::string name = a, value;
-      size_t eq = a.find('=');
-      bool inline_value = eq != std::string::npos;
-      if (inline_value) {
-        name = a.substr(0, eq);
-        value = a.substr(eq + 1);
-      }
-      const OptionSpec* spec = find_option(name, command);
-      if (!spec) throw InputError(command + ": unknown option " + name + " (see photonshoot " + command + " --help)");
-      if (spec->value_name[0] == '\0') {
-        if (inline_value) throw InputError(name + " takes no value");
-        value = "1";
-      } else if (!inline_value) {
-        if (i + 1 >= argv.size()) throw InputError(name + " needs a value " + spec->value_name);
-        value = argv[++i];
-      }
-      args.values[name] = value;
-    } else {
+    if (a.empty() || a[0] != '-') {
       args.positional.push_back(a);
+      continue;
     }
+    std::string name = a, value;
+    const size_t eq = a.find('=');
+    const bool inline_value = a.compare(0, 2, "--") == 0 && eq != std::string::npos;
+    if (inline_value) {
+      name = a.substr(0, eq);
+      value = a.substr(eq + 1);
+    }
+    const Option* o = find_option(name, command);
+    if (!o) throw InputError(command + ": unknown option " + name + " (see photonshoot " + command + " --help)");
+    if (given.count(name)) throw InputError(name + " is given twice");
+    if (o->kind == OptionKind::flag) {
+      if (inline_value) throw InputError(name + " takes no value");
+      value = "1";
+    } else if (!inline_value) {
+      if (i + 1 >= argv.size()) throw InputError(name + " needs a value " + o->value_name);
+      value = argv[++i];
+    }
+    given[name] = value;
+    given_order.push_back(o);
   }
   if (args.positional.size() != positional_count) {
     throw InputError(command + ": expected " + std::to_string(positional_count) + " argument(s), got " +
                      std::to_string(args.positional.size()) + "; usage: " + usage_line(command));
+  }
+  // render: the method decides which options are read.
+  if (takes(option::method, command)) {
+    auto m = given.find(option::method.name);
+    const std::string method = m != given.end() ? m->second : default_text(option::method);
+    check_value(option::method, method, 0);
+    for (size_t i = 0; i < kMethodNames.size(); ++i)
+      if (method == kMethodNames[i]) args.method = 1u << i;
+    for (const Option* o : given_order)
+      if (!(o->methods & args.method))
+        throw InputError(std::string(o->name) + ": --method " + method + " does not read it (read by " +
+                         method_list(o->methods) + ")");
+  }
+  for (const Option* o : kOptionTable) {
+    if (!takes(*o, command) || (args.method && !(o->methods & args.method))) continue;
+    auto g = given.find(o->name);
+    const std::string value = g != given.end() ? g->second : default_text(*o);
+    if (g != given.end() || !value.empty()) check_value(*o, value, args.method);
+    args.values[o->name] = value;
   }
   return args;
 }
@@ -164,19 +249,22 @@ std::string help_text(const std::string& command) {
         << "  trace-rays  trace a .rays file, write a .hits file (conventions/rays-hits.md)\n"
         << "  compare     error metrics of an EXR against a reference EXR\n"
         << "  info        what a scene holds: triangles, materials, emitters, camera\n\n"
-        << "photonshoot COMMAND --help shows a command's options and defaults.\n"
+        << "photonshoot COMMAND --help shows a command's options, defaults and ranges.\n"
         << "exit status: 0 success, 1 failed run, 2 bad input or bad arguments\n";
     return out.str();
   }
-  out << "usage: " << usage_line(command) << "\n\noptions (default in brackets):\n";
-  for (const OptionSpec& spec : option_table()) {
-    if (!takes(spec, command)) continue;
-    std::string left = std::string(spec.name) + (spec.value_name[0] ? std::string(" ") + spec.value_name : "");
+  out << "usage: " << usage_line(command) << "\n";
+  bool any = false;
+  for (const Option* o : kOptionTable) {
+    if (!takes(*o, command)) continue;
+    if (!any)
+      out << "\noptions (under each: [default], the values allowed"
+          << (takes(option::method, command) ? ", the methods that read it" : "") << "):\n";
+    any = true;
+    std::string left = std::string(o->name) + (o->value_name[0] ? std::string(" ") + o->value_name : "");
     out << "  " << left;
     for (size_t pad = left.size(); pad < 22; ++pad) out << ' ';
-    out << spec.help;
-    if (spec.default_value[0]) out << " [" << spec.default_value << "]";
-    out << "\n";
+    out << o->help << "\n" << std::string(24, ' ') << values_text(*o, command) << "\n";
   }
   return out.str();
 }

@@ -1,46 +1,58 @@
-// The command line's one table of options and defaults (style.md: "one
-// table of defaults, printed with --help and dumped into every run's
-// statistics"), and the parser that reads argv against it. An option a
-// command does not take is an error, as is a value out of its range.
+// The parser that reads argv against the one table of options
+// (util/option_table.h) and the --help text printed from it. Refused with
+// InputError (exit 2): an unknown option or dash word, an option given
+// twice, an option the command does not take or the chosen --method does
+// not read, a value of the wrong kind or out of its range, a wrong number
+// of positional arguments.
 #pragma once
 
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
+#include "util/option_table.h"
+
 namespace ps {
-
-struct OptionSpec {
-  const char* name;           // "--spp"
-  const char* value_name;     // "N"; empty for a flag
-  const char* default_value;  // as text; empty: no default (unset)
-  const char* commands;       // space-separated commands that take it
-  const char* help;           // one line; the paper's value where it has one
-};
-
-const std::vector<OptionSpec>& option_table();
 
 // argv after the command word, checked against the table.
 struct Args {
   std::string command;
+  MethodSet method = 0;  // render: the chosen method's bit; other commands: 0
   std::vector<std::string> positional;
-  std::map<std::string, std::string> values;  // every option of the command: given or default
+  // Every option the command (render: the method) reads, given or default;
+  // what the EXR header and --stats record.
+  std::map<std::string, std::string> values;
 
-  bool has(const std::string& name) const;     // given, or has a non-empty default
-  bool flag(const std::string& name) const;    // a flag that was given
-  std::string text(const std::string& name) const;
-  long long integer(const std::string& name, long long lo, long long hi) const;
-  double real(const std::string& name, double lo, double hi) const;
-  // The value, which must be one of `choices` (InputError listing them otherwise).
-  std::string choice(const std::string& name, const std::vector<std::string>& choices) const;
+  // Each accessor reads an option of `values` (std::logic_error for one the
+  // table says this command or method does not read) and marks it read.
+  bool has(const Option& o) const;   // given, or has a non-empty default
+  bool flag(const Option& o) const;  // a flag that was given
+  std::string text(const Option& o) const;
+  int64_t integer(const Option& o) const;
+  double real(const Option& o) const;
+  // A choice as the enum that lists the choices in the table's order.
+  template <class Enum>
+  Enum choice(const Option& o) const {
+    return Enum(choice_index(o));
+  }
+
+  // Options of `values` no accessor has read: the command ignored them
+  // although the table says it reads them (main treats any as a bug).
+  std::vector<std::string> unread() const;
+
+ private:
+  int choice_index(const Option& o) const;
+  const std::string& value_of(const Option& o) const;
+  mutable std::set<std::string> read_;
 };
 
-// Throws InputError for an unknown option, a missing value, or a wrong
-// number of positional arguments (`positional_count` of them expected).
+// Throws InputError as listed above (`positional_count` arguments expected).
 Args parse_args(const std::string& command, const std::vector<std::string>& argv, size_t positional_count);
 
-// --help text of one command (usage line, then its rows of the table), or
-// of the whole program when command is empty.
+// --help text of one command (usage line, then its rows of the table with
+// default, range or choices and, for render, the methods that read each),
+// or of the whole program when command is empty.
 std::string help_text(const std::string& command);
 
 }  // namespace ps

@@ -18,17 +18,20 @@
 #include "maps/scale_map.h"
 #include "paper/sppm_equations.h"
 #include "sppm/hit_point.h"
+#include "util/option_table.h"
 
 namespace ps {
 
 // The paper's values (Sections 3.1, 3.2); the median window is not given
-// (equations.md: 3x3 by default).
+// (equations.md: 3x3 by default). Those the command line sets default to
+// the option table's (util/option_table.h).
 struct ImportanceMapSettings {
   double clamp_lo = 0.10, clamp_hi = 0.85;  // "10-85 % of the original range"
-  int median_window = 3;                    // for V and for D'
+  int median_window = option_default<int>(option::median_window);  // for V and for D'
   double density_exponent = 0.7;            // D' = (D / D_max)^0.7
-  double delta = 0.3, k = 4;                // Eq. (9)
-  RhoMid rho_mid = RhoMid::mean;            // Eq. (9)'s "average density"
+  double delta = option_default<double>(option::delta);  // Eq. (9)
+  double k = option_default<double>(option::k);          // Eq. (9)
+  RhoMid rho_mid = option_default<RhoMid>(option::rho_mid);  // Eq. (9)'s "average density"
 };
 
 struct ImportanceMaps {

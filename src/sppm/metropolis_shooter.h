@@ -21,16 +21,21 @@
 #include "render/render_context.h"
 #include "sppm/photon_gather.h"
 #include "sppm/photon_path.h"
+#include "util/option_table.h"
 
 namespace ps {
 
 enum class PhotonShooting { ups, rapt, ours };
 
+// Defaults of the command line's options: the option table's (util/option_table.h).
 struct MetropolisSettings {
-  ExchangeRule exchange = ExchangeRule::paper;          // as published (equations.md: biased for F = M U)
-  NormalizationMode normalization = NormalizationMode::frozen;  // f frozen after 10 iterations (paper)
+  // As published (equations.md: biased for F = M U).
+  ExchangeRule exchange = option_default<ExchangeRule>(option::exchange);
+  // f frozen after 10 iterations (paper).
+  NormalizationMode normalization = option_default<NormalizationMode>(option::normalization);
   int normalization_iterations = kNormalizationIterations;
-  int initial_candidates = 1;      // 1: the first visible uniform path (paper); K > 1: resampled by F among K
+  // 1: the first visible uniform path (paper); K > 1: resampled by F among K.
+  int initial_candidates = option_default<int>(option::initial_state);
   uint64_t max_initial_tries = 0;  // uniform paths tried for a first state; 0: 100 x photons per pass
 };
 

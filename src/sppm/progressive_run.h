@@ -8,12 +8,16 @@
 
 #include "image/image.h"
 #include "sppm/sppm_renderer.h"
+#include "util/option_table.h"
 
 namespace ps {
 
+// Defaults of the command line's options: the option table's (util/option_table.h).
 struct ProgressiveRunSettings {
-  int64_t iterations = 16;  // stop after this many (0: no limit; then seconds must be > 0)
-  double seconds = 0;       // stop once this much render time has passed (0: no limit)
+  // Stop after this many (0: no limit; then seconds must be > 0).
+  int64_t iterations = option_default<int64_t>(option::iterations);
+  // Stop once this much render time has passed (0: no limit).
+  double seconds = option_default<double>(option::seconds);
   const Image* reference = nullptr;  // with it: checkpoints
   std::string checkpoint_prefix;     // "<dir>/<stem>": writes <prefix>.convergence.csv, <prefix>.iter0004.exr
   bool quiet = false;

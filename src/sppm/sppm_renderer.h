@@ -26,21 +26,26 @@
 #include "sppm/photon_gather.h"
 #include "sppm/metropolis_shooter.h"
 #include "sppm/photon_path.h"
+#include "util/option_table.h"
 
 namespace ps {
 
+// Defaults: the option table's (util/option_table.h).
 struct SppmSettings {
-  int64_t photons_per_pass = 50000;
-  double alpha = 0.7;            // paper, Section 5
-  int max_depth = 16;            // surface hits per photon path, specular bounces per eye path
-  uint64_t seed = 1;
-  double initial_radius = 0;     // R_0; 0: four pixel footprints (equations.md)
-  RadiusRule radius_rule = RadiusRule::kz;  // Eq. (13), as the paper renders
+  int64_t photons_per_pass = option_default<int64_t>(option::photons);
+  double alpha = option_default<double>(option::alpha);  // paper, Section 5
+  // Surface hits per photon path, specular bounces per eye path.
+  int max_depth = option_default<int>(option::max_depth);
+  uint64_t seed = option_default<uint64_t>(option::seed);
+  double initial_radius = option_default<double>(option::radius);  // R_0; 0: four pixel footprints (equations.md)
+  RadiusRule radius_rule = option_default<RadiusRule>(option::radius_rule);  // Eq. (13), as the paper renders
   PhotonShooting shooting = PhotonShooting::ups;
-  MetropolisSettings metropolis;            // rapt and ours
-  int preprocess_passes = 10;               // ours: UPS passes before the maps (paper: 10)
-  double visibility_radius = 0;             // ours: r_vis; 0: R_0 ("a 4-pixel width", Section 4.3)
-  ImportanceMapSettings maps;               // ours
+  MetropolisSettings metropolis;  // rapt and ours
+  // ours: UPS passes before the maps (paper: 10).
+  int preprocess_passes = option_default<int>(option::preprocess_passes);
+  // r_vis; 0: R_0 ("a 4-pixel width", Section 4.3).
+  double visibility_radius = option_default<double>(option::visibility_radius);
+  ImportanceMapSettings maps;     // ours
 };
 
 // Counters of the whole run so far (doubles for sums, integers for counts).

@@ -10,14 +10,16 @@
 #include "image/image.h"
 #include "math/rng.h"
 #include "render/render_context.h"
+#include "util/option_table.h"
 
 namespace ps {
 
+// Defaults of the command line's options: the option table's (util/option_table.h).
 struct PathTracerSettings {
-  int spp = 16;
-  int max_depth = 32;          // scattering events per path at most
+  int spp = option_default<int>(option::spp);
+  int max_depth = option_default<int>(option::max_depth);  // scattering events per path at most
   int roulette_start = 3;      // bounces before Russian roulette starts
-  uint64_t seed = 1;
+  uint64_t seed = option_default<uint64_t>(option::seed);
   bool quiet = false;
 };
 
