@@ -230,9 +230,12 @@ int run_render(const Args& args) {
   make_parent_directory(out_path);
   Timer render_timer;
   MethodResult result;
-  if (args.method == kPt) result = render_pt(ctx, args, path_options_from(args));
-  else if (args.method & kSppmMethods) result = render_sppm(ctx, args, path_options_from(args), scene_path);
-  else result.image = render_eye_light(ctx);
+  if (args.method == kEyelight) {
+    result.image = render_eye_light(ctx);
+  } else {
+    const PathOptions path = path_options_from(args);
+    result = args.method == kPt ? render_pt(ctx, args, path) : render_sppm(ctx, args, path, scene_path);
+  }
   double render_seconds = render_timer.seconds();
 
   Image& image = result.image;
