@@ -125,7 +125,7 @@ enum class RadiusRule {
 // pools its UPS passes (weight 1/F = 1, Eq. (3)) with its chain passes
 // (weight 1/F up to a factor known only at display time, Eq. (5), (11)), so
 // each kind of pass keeps its own tau, both shrunk by Eq. (4) with the one
-// shared radius (equations.md).
+// shared radius (notes/equations.md).
 enum class FluxSum {
   uniform,  // a UPS pass
   chain,    // a chain pass (RAPT or the paper's method)
