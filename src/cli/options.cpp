@@ -246,7 +246,7 @@ std::string help_text(const std::string& command) {
         << ": stochastic progressive photon mapping with Metropolis photon shooting (reference implementation)\n\n"
         << "commands:\n"
         << "  render      render a glTF scene to EXR (+ PNG preview)\n"
-        << "  trace-rays  trace a .rays file, write a .hits file (conventions/rays-hits.md)\n"
+        << "  trace-rays  trace a .rays file, write a .hits file (notes/formats.md)\n"
         << "  compare     error metrics of an EXR against a reference EXR\n"
         << "  info        what a scene holds: triangles, materials, emitters, camera\n\n"
         << "photonshoot COMMAND --help shows a command's options, defaults and ranges.\n"
