@@ -30,6 +30,13 @@ inline CliResult run_cli(const std::string& arguments) {
   return r;
 }
 
+// Lines of a program's output (each ends in a newline).
+inline int count_lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
 inline std::string read_file_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream s;

@@ -18,16 +18,12 @@ namespace ps {
 namespace {
 
 using testing::CliResult;
+using testing::count_lines;
 using testing::read_file_bytes;
 using testing::run_cli;
 using testing::scratch_dir;
 using testing::source_path;
 
-int count_lines(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
 
 TEST(Cli, HelpListsCommandsAndEveryDefault) {
   CliResult top = run_cli("--help");

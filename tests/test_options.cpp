@@ -30,12 +30,11 @@ namespace ps {
 namespace {
 
 using testing::CliResult;
+using testing::count_lines;
 using testing::read_file_bytes;
 using testing::run_cli;
 using testing::scratch_dir;
 using testing::source_path;
-
-int count_lines(const std::string& s) { return int(std::count(s.begin(), s.end(), '\n')); }
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
