@@ -38,6 +38,19 @@ inline void add_room(Scene& s, const Vec3& lo, const Vec3& hi, uint32_t material
   add_quad(s, p[2], p[3], p[7], p[6], material);  // y = hi, facing -y
 }
 
+// Axis-aligned box [lo, hi] whose six faces face outwards (a closed solid:
+// a glass block's outside is its front side).
+inline void add_box(Scene& s, const Vec3& lo, const Vec3& hi, uint32_t material) {
+  Vec3 p[8];
+  for (int i = 0; i < 8; ++i) p[i] = Vec3(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z);
+  add_quad(s, p[0], p[2], p[3], p[1], material);  // z = lo, facing -z
+  add_quad(s, p[4], p[5], p[7], p[6], material);  // z = hi, facing +z
+  add_quad(s, p[0], p[4], p[6], p[2], material);  // x = lo, facing -x
+  add_quad(s, p[1], p[3], p[7], p[5], material);  // x = hi, facing +x
+  add_quad(s, p[0], p[1], p[5], p[4], material);  // y = lo, facing -y
+  add_quad(s, p[2], p[6], p[7], p[3], material);  // y = hi, facing +y
+}
+
 inline Camera look_at(const Vec3& eye, const Vec3& target, const Vec3& up_hint, Real yfov_degrees) {
   Camera c;
   c.position = eye;
@@ -60,6 +73,13 @@ inline Material mirror(const Rgb& reflectance) {
   Material m;
   m.kind = MaterialKind::Mirror;
   m.albedo = reflectance;
+  return m;
+}
+
+inline Material glass(Real ior) {
+  Material m;
+  m.kind = MaterialKind::Glass;
+  m.ior = ior;
   return m;
 }
 

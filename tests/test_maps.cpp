@@ -471,6 +471,45 @@ TEST(ImportanceMaps, ImportanceGradientMeetsDensityStep) {
   }
 }
 
+// The 3x3 median inside the pipeline (Sections 3.1, 3.2), on inputs it
+// changes. V: unit throughput everywhere but one salt pixel (3, 1), five
+// times brighter; normalized and clamped, the salt is 0.85 and every other
+// pixel 0.1, and the median of the salt's window (eight 0.1) is 0.1. The
+// density is flat (D' = 1, S = 1), so M = V = 0.1 everywhere.
+TEST(ImportanceMaps, MedianRemovesASaltPixelFromV) {
+  const int salt = 1 * 8 + 3;
+  const auto hps = grid_hit_points(8, 4, [](int x, int y) { return Rgb(x == 3 && y == 1 ? 5.0 : 1.0); });
+  const ImportanceMaps maps = build_importance_maps(hps, 8, 4, 0.5, density_step_statistics(100), {});
+  EXPECT_EQ(maps.visual_clamped.value[salt], 0.85);
+  for (size_t i = 0; i < 32; ++i) {
+    SCOPED_TRACE(i);
+    EXPECT_EQ(maps.visual.value[i], 0.1);
+    EXPECT_EQ(maps.scale.value[i], 1.0);
+    EXPECT_EQ(maps.scalar.value[i], 0.1);
+  }
+}
+
+// D': N = 100 everywhere but one salt pixel (4, 2) with N = 1000. After the
+// power law the salt is 1 and every other pixel 0.1^0.7; the median gives
+// the salt 0.1^0.7 too, so D' is flat, r = 1, S = 1 (Eq. (9)) and Eq. (10)
+// leaves M = V, the column gradient. Unfiltered, the salt would raise
+// rho_mid above the other pixels (r = 0.89, s = exp(0.11)) and M = v_max there.
+TEST(ImportanceMaps, MedianRemovesASaltPixelFromTheDensity) {
+  const int salt = 2 * 8 + 4;
+  std::vector<SppmPixelStats> stats = density_step_statistics(100);
+  stats[salt].N = 1000;
+  const ImportanceMaps maps = build_importance_maps(gradient_hit_points(), 8, 4, 0.5, stats, {});
+  EXPECT_DOUBLE_EQ(maps.density_raw.value[salt], 1000 / (kPi * 0.25));
+  const double flat = std::pow(0.1, 0.7);
+  for (int p = 0; p < 32; ++p) {
+    SCOPED_TRACE(p);
+    const size_t i = size_t(p);
+    EXPECT_NEAR(maps.density.value[i], flat, 1e-15);
+    EXPECT_NEAR(maps.scale.value[i], 1.0, 1e-14);
+    EXPECT_NEAR(maps.scalar.value[i], kColumnV[p % 8], 1e-14);
+  }
+}
+
 TEST(ImportanceMaps, NoPhotonsGiveZeroDensityFlatScaleAndMEqualsV) {
   std::vector<SppmPixelStats> stats = density_step_statistics();
   for (SppmPixelStats& s : stats) s.N = 0;

@@ -1,12 +1,15 @@
 // SPPM with uniform photon shooting against closed-form answers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "scene_builders.h"
 #include "view_factor.h"
 #include "sppm/photon_gather.h"
 #include "sppm/sppm_renderer.h"
+#include "sppm/uniform_photon_pass.h"
 #include "util/share.h"
 
 namespace ps {
@@ -119,6 +122,93 @@ TEST(Sppm, RadiusFollowsEq13ClosedFormAndStartsAtFourPixelFootprints) {
   EXPECT_NEAR(r.initial_radius(), R0, 0.05 * R0);
   for (const SppmPixelStats& p : r.pixel_stats())
     EXPECT_NEAR(p.R, kz_radius_closed_form(r.initial_radius(), 11, 0.7), 1e-12 * r.initial_radius());
+}
+
+// Eq. (2) end to end: with --radius-rule ppm every pixel's radius follows
+// R_{i+1} = R_i sqrt((N_i + alpha M_i) / (N_i + M_i)) from the photons M_i
+// it counted in iteration i (photons_per_pixel, recorded per iteration) and
+// its N_i (Eq. (1), recomputed here). After eight iterations the floor
+// shows: without Eq. (2)'s square root R would shrink by the ratio itself.
+TEST(Sppm, PpmRadiusFollowsEq2FromTheRecordedCounts) {
+  LitPlane lp;
+  Bvh bvh(lp.scene.triangles, lp.scene.degenerate);
+  EmitterTable emitters = build_emitter_table(lp.scene);
+  RenderContext ctx{lp.scene, bvh, emitters, lp.camera, 12, 12};
+  SppmSettings s;
+  s.photons_per_pass = 4000;
+  s.radius_rule = RadiusRule::ppm;
+  s.seed = 9;
+  SppmRenderer r(ctx, s);
+  r.run_iteration();
+  const size_t pixels = r.pixel_stats().size();
+  std::vector<double> R(pixels, r.initial_radius()), N(pixels, 0.0), counted(pixels, 0.0);
+  auto step = [&]() {
+    for (size_t p = 0; p < pixels; ++p) {
+      const double M = r.photons_per_pixel()[p] - counted[p];
+      counted[p] = r.photons_per_pixel()[p];
+      if (N[p] + M > 0) R[p] *= std::sqrt((N[p] + s.alpha * M) / (N[p] + M));
+      N[p] += s.alpha * M;
+    }
+  };
+  step();
+  for (int i = 2; i <= 8; ++i) {
+    r.run_iteration();
+    step();
+  }
+  double smallest = 1;
+  for (size_t p = 0; p < pixels; ++p) {
+    SCOPED_TRACE(p);
+    EXPECT_NEAR(r.pixel_stats()[p].N, N[p], 1e-9 * N[p]);
+    EXPECT_NEAR(r.pixel_stats()[p].R, R[p], 1e-12 * r.initial_radius());
+    smallest = std::min(smallest, R[p] / r.initial_radius());
+  }
+  // The radii did shrink: enough photons arrived for Eq. (2) to act.
+  EXPECT_LT(smallest, 0.9);
+}
+
+// UPS draws fresh photons in every pass (Section 3): the photons counted at
+// one hit point over independent passes scatter like a binomial count, the
+// variance of M about its mean, and no two passes give the same sums. A
+// pass that reused its predecessor's photons would give variance 0.
+TEST(UniformPhotonPass, EveryPassShootsFreshPhotons) {
+  LitPlane lp;
+  Bvh bvh(lp.scene.triangles, lp.scene.degenerate);
+  EmitterTable emitters = build_emitter_table(lp.scene);
+  RenderContext ctx{lp.scene, bvh, emitters, lp.camera, 1, 1};
+  // Four hit points on the lit floor, each gathering within 0.2 m.
+  std::vector<HitPoint> hps;
+  std::vector<Vec3> positions;
+  for (int j = 0; j < 4; ++j) {
+    hps.push_back(HitPoint{Vec3(Real(0.5 * j - 0.75), 0, 0), Vec3(0, 1, 0), Rgb(1.0), 0, j});
+    positions.push_back(hps.back().p);
+  }
+  HitPointKdTree tree(positions, std::vector<Real>(4, Real(0.2)));
+  const int passes = 40;
+  std::vector<std::vector<double>> M(4);
+  std::vector<double> previous;
+  for (int i = 1; i <= passes; ++i) {
+    PhotonSums sums;
+    sums.reset(hps.size());
+    UniformPassCounters counters;
+    uniform_photon_pass(ctx, 5, i, 3000, 16, hps, tree, Real(0.2), &sums, &counters);
+    for (size_t j = 0; j < 4; ++j) M[j].push_back(sums.M[j]);
+    EXPECT_NE(sums.M, previous) << "pass " << i;
+    previous = sums.M;
+  }
+  for (size_t j = 0; j < 4; ++j) {
+    SCOPED_TRACE(j);
+    double mean = 0, var = 0;
+    for (double m : M[j]) mean += m;
+    mean /= passes;
+    for (double m : M[j]) var += (m - mean) * (m - mean);
+    var /= passes - 1;
+    // 35-55 photons per pass, a binomial count (variance ~ its mean): the
+    // sample variance of 40 passes over the mean follows chi^2_39 / 39,
+    // below 0.4 or above 2.2 with probability < 1e-4.
+    EXPECT_GT(mean, 20.0);
+    EXPECT_GT(var, 0.4 * mean);
+    EXPECT_LT(var, 2.2 * mean);
+  }
 }
 
 TEST(Sppm, SameSeedGivesBitIdenticalImage) {

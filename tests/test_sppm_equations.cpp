@@ -146,8 +146,22 @@ TEST(SppmEquations, RadiusFloorIsFractionOfInitialRadius) {
   EXPECT_THROW(radius_floor(std::numeric_limits<double>::infinity()), std::invalid_argument);
 }
 
+// A million Eq. (13) updates of one pixel through update_pixel_statistics,
+// floored at radius_floor(R_0) as the renderer floors them, land on
+// R_n / R_1 = sqrt(Gamma(n + alpha) / (Gamma(1 + alpha) Gamma(n + 1))),
+// here from its asymptotic form n^((alpha - 1) / 2) (1 + alpha (alpha - 1) /
+// (2 n))^(1/2) / Gamma(1 + alpha)^(1/2) (relative error O(n^-2) = 1e-12):
+// 0.132 at n = 10^6, so a floor that bound anywhere on the way would show.
 TEST(SppmEquations, RadiusFloorNeverBindsInAMillionIterations) {
-  EXPECT_GT(kz_radius_closed_form(1.0, 1000000, kAlpha), 1000 * kRadiusFloorFraction);
+  const int64_t n = 1000000;
+  const double R_0 = 1.0;
+  SppmPixelStats s{R_0, 0.0, Rgb(0), Rgb(0)};
+  for (int64_t i = 1; i < n; ++i)
+    update_pixel_statistics(s, 0, Rgb(0), FluxSum::uniform, RadiusRule::kz, i, kAlpha, radius_floor(R_0));
+  const double nd = double(n);
+  const double want = std::sqrt(std::pow(nd, kAlpha - 1) * (1 + kAlpha * (kAlpha - 1) / (2 * nd)) / std::tgamma(1 + kAlpha));
+  EXPECT_NEAR(s.R / R_0, want, 1e-9 * want);
+  EXPECT_NEAR(kz_radius_closed_form(R_0, n, kAlpha), want, 1e-9 * want);
 }
 
 // Eq. (5) and (3)
