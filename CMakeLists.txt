@@ -75,6 +75,14 @@ add_test(NAME StandaloneCheck COMMAND bash ${CMAKE_SOURCE_DIR}/tests/standalone_
 add_executable(pixel_hash tests/tools/pixel_hash.cpp)
 target_link_libraries(pixel_hash PRIVATE photonshoot_core)
 
+# The bias measurement's tools (tests/experiments/sppm_bias.sh, make
+# sppm-bias): the thin-gap scene and the per-region comparison. Never run by ctest.
+add_executable(thin_gap_scene tests/experiments/thin_gap_scene.cpp)
+target_include_directories(thin_gap_scene PRIVATE ${CMAKE_SOURCE_DIR}/scenes)
+target_link_libraries(thin_gap_scene PRIVATE photonshoot_core)
+add_executable(region_bias tests/tools/region_bias.cpp)
+target_link_libraries(region_bias PRIVATE photonshoot_core)
+
 # Benchmarks (make bench): built here, never run by ctest.
 file(GLOB PHOTONSHOOT_BENCHES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/bench/bench_*.cpp)
 foreach(bench_source ${PHOTONSHOOT_BENCHES})

@@ -68,7 +68,7 @@ clean:
 # Only these targets install the plotting and image tools.
 EXPERIMENT_PACKAGES := gnuplot-nox imagemagick fonts-dejavu-core
 
-.PHONY: experiment-deps references experiments experiments-quick references-scaled experiments-scaled
+.PHONY: experiment-deps references experiments experiments-quick references-scaled experiments-scaled sppm-bias
 
 experiment-deps:
 	@$(MAKE) --no-print-directory deps PACKAGES="$(PACKAGES) $(EXPERIMENT_PACKAGES)"
@@ -87,3 +87,12 @@ experiments-scaled: build experiment-deps
 
 experiments-quick: build experiment-deps
 	PHOTONSHOOT=$(BIN) JOBS=$(JOBS) bash tests/experiments/run_experiments.sh quick
+
+# SPPM's own bias against iterations (issue 12, notes/sppm_bias.md): UPS
+# against the path tracer on the three scenes, the Door's edges at 128x72
+# and a thin gap, into notes/results/sppm_bias/ (about 18 min of one core,
+# JOBS cases at once).
+# Never part of make test.
+sppm-bias: build
+	PHOTONSHOOT=$(BIN) JOBS=$(JOBS) THIN_GAP_SCENE=$(BUILD)/thin_gap_scene REGION_BIAS=$(BUILD)/region_bias \
+	  bash tests/experiments/sppm_bias.sh notes/results/sppm_bias

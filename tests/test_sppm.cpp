@@ -127,8 +127,9 @@ TEST(Sppm, RadiusFollowsEq13ClosedFormAndStartsAtFourPixelFootprints) {
 // Eq. (2) end to end: with --radius-rule ppm every pixel's radius follows
 // R_{i+1} = R_i sqrt((N_i + alpha M_i) / (N_i + M_i)) from the photons M_i
 // it counted in iteration i (photons_per_pixel, recorded per iteration) and
-// its N_i (Eq. (1), recomputed here). After eight iterations the floor
-// shows: without Eq. (2)'s square root R would shrink by the ratio itself.
+// its N_i (Eq. (1), recomputed here), to rounding. Without Eq. (2)'s
+// square root R would shrink by the ratio itself: by alpha = 0.7 instead of
+// sqrt(0.7) = 0.84 at a pixel's first iteration with photons.
 TEST(Sppm, PpmRadiusFollowsEq2FromTheRecordedCounts) {
   LitPlane lp;
   Bvh bvh(lp.scene.triangles, lp.scene.degenerate);
