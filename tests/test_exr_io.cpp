@@ -284,11 +284,11 @@ TEST(ExrIo, RandomBytesAreInputError) {
 TEST(ExrIo, MissingFileIsInputError) {
   const TempFile temp("does_not_exist.exr");
   const std::string& path = temp.path;
-  expect_input_error_starting(path, path + ": cannot read EXR: ");
+  expect_input_error_starting(path, path + ": cannot open file: No such file or directory");
   try {
     read_exr(path);
   } catch (const InputError& e) {
-    // OpenEXR's own text quotes the path again; the message names it once.
+    // The message names the path once.
     const std::string message = e.what();
     EXPECT_EQ(message.find(path, 1), std::string::npos) << message;
   }

@@ -131,8 +131,8 @@ TEST(RaysHits, BadRaysAreRefusedByIndex) {
 
 TEST(RaysHits, MissingFileAndUnwritablePath) {
   std::string missing = temp_path("does_not_exist.rays");
-  EXPECT_EQ(input_error([&] { read_rays(missing); }), missing + ": cannot open file");
-  EXPECT_EQ(input_error([&] { read_hits(missing); }), missing + ": cannot open file");
+  EXPECT_EQ(input_error([&] { read_rays(missing); }), missing + ": cannot open file: No such file or directory");
+  EXPECT_EQ(input_error([&] { read_hits(missing); }), missing + ": cannot open file: No such file or directory");
   std::string unwritable = temp_path("no_such_dir/x.hits");
   try {
     write_hits(unwritable, {HitRecord()});

@@ -7,6 +7,8 @@
 
 #include "cli/commands.h"
 #include "util/error.h"
+#include "util/memory.h"
+#include "util/one_line.h"
 
 namespace {
 
@@ -22,6 +24,13 @@ const Command kCommands[] = {
     {"compare", 2, ps::run_compare},
     {"info", 1, ps::run_info},
 };
+
+// One line on stderr, however long or many-lined the message, bounded to
+// twice kMaxMessageChars: room for the path it starts with and the problem.
+int report(const char* command, const std::string& message, int status) {
+  std::fprintf(stderr, "photonshoot %s: %s\n", command, ps::one_line(message, 2 * ps::kMaxMessageChars).c_str());
+  return status;
+}
 
 }  // namespace
 
@@ -47,17 +56,16 @@ int main(int argc, char** argv) {
     try {
       return c.run(ps::parse_args(c.name, rest, c.positional));
     } catch (const ps::InputError& e) {
-      std::fprintf(stderr, "photonshoot %s: %s\n", c.name, e.what());
-      return 2;
+      return report(c.name, e.what(), 2);
     } catch (const ps::RunError& e) {
-      std::fprintf(stderr, "photonshoot %s: %s\n", c.name, e.what());
-      return 1;
+      return report(c.name, e.what(), 1);
     } catch (const std::bad_alloc&) {
-      std::fprintf(stderr, "photonshoot %s: out of memory\n", c.name);
-      return 1;
+      // The readers name the file and size they ran out on; this is the
+      // rest (the render's own memory).
+      return report(c.name, "out of memory (peak resident memory " + std::to_string(long(ps::peak_memory_mib())) +
+                                " MiB)", 1);
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "photonshoot %s: internal error: %s\n", c.name, e.what());
-      return 1;
+      return report(c.name, std::string("internal error: ") + e.what(), 1);
     }
   }
   std::fprintf(stderr, "photonshoot: unknown command '%s' (see photonshoot --help)\n", words[0].c_str());

@@ -13,6 +13,7 @@
 #include <OpenEXR/ImfStringAttribute.h>
 
 #include "util/error.h"
+#include "util/input_file.h"
 
 namespace ps {
 
@@ -87,6 +88,7 @@ void write_exr(const std::string& path, const Image& image) {
 }
 
 Image read_exr(const std::string& path) {
+  require_regular_file(path);
   Image image;
   try {
     Imf::InputFile file(path.c_str(), kExrThreads);

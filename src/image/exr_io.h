@@ -21,9 +21,10 @@ void write_exr(const std::string& path, const Image& image);
 
 // Reads channels R, G, B of any pixel type as float, and the "photonshoot/*"
 // string attributes back into metadata (prefix stripped, sorted by key).
-// Throws InputError("<path>: cannot read EXR: <reason>") for a missing,
-// truncated or corrupt file and InputError("<path>: no channel 'G'") when a
-// colour channel is absent.
+// Throws InputError("<path>: cannot read EXR: <reason>") for a truncated
+// or corrupt file, InputError("<path>: no channel 'G'") when a colour
+// channel is absent, and what util/input_file.h says for a missing file or
+// one that is not a regular file (a directory, a FIFO).
 Image read_exr(const std::string& path);
 
 }  // namespace ps

@@ -4,8 +4,10 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <sstream>
 
 #include "util/error.h"
+#include "util/input_file.h"
 
 namespace ps {
 
@@ -26,6 +28,11 @@ void store_u32(uint32_t v, unsigned char* b) {
   b[3] = (unsigned char)((v >> 24) & 0xffu);
 }
 
+// conventions/rays-hits.md: directions are normalized, and t is reported
+// in units of their length. Float rounding leaves a normalized direction
+// within about 1e-7 of unit length; this tolerance refuses any other.
+constexpr double kUnitTolerance = 1e-4;
+
 float load_f32(const unsigned char* b) {
   uint32_t u = load_u32(b);
   float f;
@@ -37,19 +44,6 @@ void store_f32(float f, unsigned char* b) {
   uint32_t u;
   std::memcpy(&u, &f, sizeof u);
   store_u32(u, b);
-}
-
-std::vector<unsigned char> read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) throw InputError(path + ": cannot open file");
-  std::streamoff size = in.tellg();
-  if (size < 0) throw InputError(path + ": cannot read file");
-  std::vector<unsigned char> bytes(static_cast<size_t>(size));
-  in.seekg(0);
-  if (!bytes.empty() && !in.read(reinterpret_cast<char*>(bytes.data()), size)) {
-    throw InputError(path + ": cannot read file");
-  }
-  return bytes;
 }
 
 void write_file(const std::string& path, const std::vector<unsigned char>& bytes) {
@@ -70,7 +64,7 @@ void check_size(const std::string& path, size_t size, size_t record, const char*
 }  // namespace
 
 std::vector<Ray> read_rays(const std::string& path) {
-  std::vector<unsigned char> bytes = read_file(path);
+  std::vector<unsigned char> bytes = read_input_file(path);
   check_size(path, bytes.size(), kRayRecordBytes, "8 float32 per ray");
   std::vector<Ray> rays(bytes.size() / kRayRecordBytes);
   for (size_t i = 0; i < rays.size(); ++i) {
@@ -86,6 +80,13 @@ std::vector<Ray> read_rays(const std::string& path) {
     if (!is_finite(r.o)) throw InputError(ray + " has a non-finite origin");
     if (!is_finite(r.d) || (r.d.x == 0 && r.d.y == 0 && r.d.z == 0)) {
       throw InputError(ray + " has a zero or non-finite direction");
+    }
+    double length = std::sqrt(double(r.d.x) * r.d.x + double(r.d.y) * r.d.y + double(r.d.z) * r.d.z);
+    if (!(std::abs(length - 1) <= kUnitTolerance)) {
+      std::ostringstream s;
+      s << ray << " has direction (" << r.d.x << ", " << r.d.y << ", " << r.d.z << ") of length " << length
+        << "; directions must be normalized (length 1 within " << kUnitTolerance << ")";
+      throw InputError(s.str());
     }
     if (std::isnan(r.tmin) || std::isnan(r.tmax)) throw InputError(ray + " has a NaN tmin or tmax");
   }
@@ -103,7 +104,7 @@ void write_rays(const std::string& path, const std::vector<Ray>& rays) {
 }
 
 std::vector<HitRecord> read_hits(const std::string& path) {
-  std::vector<unsigned char> bytes = read_file(path);
+  std::vector<unsigned char> bytes = read_input_file(path);
   check_size(path, bytes.size(), kHitRecordBytes, "float32 t and int32 triangle per hit");
   std::vector<HitRecord> hits(bytes.size() / kHitRecordBytes);
   for (size_t i = 0; i < hits.size(); ++i) {

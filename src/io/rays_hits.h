@@ -20,16 +20,19 @@ struct HitRecord {
   int32_t triangle = -1;  // triangle number, -1 on a miss
 };
 
-// Throws InputError "<path>: cannot open file", "<path>: size N is not a
-// multiple of 32 bytes (8 float32 per ray)", or, naming the ray's index, for
-// a non-finite origin, a zero or non-finite direction, or a NaN tmin/tmax.
-// The direction is kept as stored (the format promises it is normalized).
+// Throws InputError "<path>: cannot open file: ...", "<path>: is a
+// directory, not a regular file" (util/input_file.h), "<path>: size N is not
+// a multiple of 32 bytes (8 float32 per ray)", or, naming the ray's index,
+// for a non-finite origin, a zero or non-finite direction, a direction whose
+// length is not 1 within 1e-4 (the format's directions are normalized), or
+// a NaN tmin/tmax. The direction is kept as stored.
 std::vector<Ray> read_rays(const std::string& path);
 
 // Throws RunError "<path>: ..." when the file cannot be written.
 void write_rays(const std::string& path, const std::vector<Ray>& rays);
 
-// Throws InputError for a missing file or a size not a multiple of 8.
+// Throws InputError for a missing or non-regular file or a size not a
+// multiple of 8.
 std::vector<HitRecord> read_hits(const std::string& path);
 
 // Throws RunError "<path>: ..." when the file cannot be written.

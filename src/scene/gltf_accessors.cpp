@@ -1,6 +1,7 @@
 #include "scene/gltf_accessors.h"
 
 #include <cstring>
+#include <new>
 #include <sstream>
 
 #include "scene/gltf_error.h"
@@ -105,13 +106,35 @@ bool elements_fit(size_t offset, size_t stride, size_t count, size_t element_siz
   return count - 1 <= (length - offset - element_size) / stride;
 }
 
-void copy_base_elements(const tinygltf::Model& model, int index, size_t element_size,
+// Section 3.6.2.4: an element lies wholly within its stride, so elements
+// never overlap, and every component starts at a multiple of its size
+// within its buffer, so the bytes are read as written.
+void check_layout(const tinygltf::Model& model, int index, size_t element_size, size_t component_size,
+                  size_t stride, const std::string& path) {
+  const tinygltf::Accessor& accessor = model.accessors[size_t(index)];
+  const tinygltf::BufferView& view = model.bufferViews[size_t(accessor.bufferView)];
+  std::string name = accessor_name(index);
+  std::string view_name = "buffer view " + std::to_string(accessor.bufferView);
+  if (stride < element_size)
+    throw gltf_error(path, name + "'s elements of " + std::to_string(element_size) + " bytes do not fit in " +
+                               view_name + "'s byteStride " + std::to_string(stride));
+  if (accessor.byteOffset % component_size != 0)
+    throw gltf_error(path, name + "'s byteOffset " + std::to_string(accessor.byteOffset) +
+                               " is not a multiple of its component size " + std::to_string(component_size));
+  if (view.byteOffset % component_size != 0)
+    throw gltf_error(path, name + ": " + view_name + "'s byteOffset " + std::to_string(view.byteOffset) +
+                               " is not a multiple of the accessor's component size " +
+                               std::to_string(component_size));
+}
+
+void copy_base_elements(const tinygltf::Model& model, int index, size_t element_size, size_t component_size,
                         std::vector<unsigned char>& out, const std::string& path) {
   const tinygltf::Accessor& accessor = model.accessors[size_t(index)];
   ByteSpan view = view_bytes(model, accessor.bufferView, accessor_name(index), path);
   // byteStride 0 (or absent) means tightly packed (section 3.6.2.4).
   size_t stride = model.bufferViews[size_t(accessor.bufferView)].byteStride;
   if (stride == 0) stride = element_size;
+  check_layout(model, index, element_size, component_size, stride, path);
   if (!elements_fit(accessor.byteOffset, stride, accessor.count, element_size, view.size))
     throw gltf_error(path, accessor_name(index) + " reads past the end of buffer view " +
                                std::to_string(accessor.bufferView));
@@ -121,7 +144,7 @@ void copy_base_elements(const tinygltf::Model& model, int index, size_t element_
 
 // Section 3.6.2.3: `count` (index, value) pairs replace elements of the
 // base data; both arrays are tightly packed in their own views.
-void apply_sparse(const tinygltf::Model& model, int index, size_t element_size,
+void apply_sparse(const tinygltf::Model& model, int index, size_t element_size, size_t component_size,
                   std::vector<unsigned char>& out, const std::string& path) {
   const tinygltf::Accessor& accessor = model.accessors[size_t(index)];
   const auto& sparse = accessor.sparse;
@@ -142,6 +165,16 @@ void apply_sparse(const tinygltf::Model& model, int index, size_t element_size,
   size_t value_offset = size_t(sparse.values.byteOffset);
   ByteSpan indices = view_bytes(model, sparse.indices.bufferView, name + "'s sparse indices", path);
   ByteSpan values = view_bytes(model, sparse.values.bufferView, name + "'s sparse values", path);
+  // Section 3.6.2.3: both start at a multiple of their component size.
+  size_t index_view_offset = model.bufferViews[size_t(sparse.indices.bufferView)].byteOffset;
+  size_t value_view_offset = model.bufferViews[size_t(sparse.values.bufferView)].byteOffset;
+  if ((index_view_offset + index_offset) % index_size != 0)
+    throw gltf_error(path, name + "'s sparse indices start at byte " + std::to_string(index_view_offset + index_offset) +
+                               " of their buffer, not a multiple of their component size " + std::to_string(index_size));
+  if ((value_view_offset + value_offset) % component_size != 0)
+    throw gltf_error(path, name + "'s sparse values start at byte " + std::to_string(value_view_offset + value_offset) +
+                               " of their buffer, not a multiple of their component size " +
+                               std::to_string(component_size));
   if (!elements_fit(index_offset, index_size, n, index_size, indices.size))
     throw gltf_error(path, name + "'s sparse indices read past the end of buffer view " +
                                std::to_string(sparse.indices.bufferView));
@@ -162,16 +195,22 @@ void apply_sparse(const tinygltf::Model& model, int index, size_t element_size,
 
 // The accessor's elements, tightly packed, sparse substitutions applied; all
 // zeros where it has no buffer view (section 3.6.2.3).
-std::vector<unsigned char> read_elements(const tinygltf::Model& model, int index,
-                                         size_t element_size, const std::string& path) {
+std::vector<unsigned char> read_elements(const tinygltf::Model& model, int index, size_t element_size,
+                                         size_t component_size, const std::string& path) {
   const tinygltf::Accessor& accessor = model.accessors[size_t(index)];
   if (accessor.count > kMaxAccessorCount)
     throw gltf_error(path, accessor_name(index) + " has count " + std::to_string(accessor.count) +
                                ", more than the " + std::to_string(kMaxAccessorCount) +
                                " elements this reader accepts");
-  std::vector<unsigned char> out(accessor.count * element_size, 0);
-  if (accessor.bufferView != -1) copy_base_elements(model, index, element_size, out, path);
-  if (accessor.sparse.isSparse) apply_sparse(model, index, element_size, out, path);
+  std::vector<unsigned char> out;
+  try {
+    out.resize(accessor.count * element_size, 0);
+  } catch (const std::bad_alloc&) {
+    throw RunError(path + ": out of memory for " + accessor_name(index) + "'s " + std::to_string(accessor.count) +
+                   " elements (" + std::to_string(accessor.count * element_size) + " bytes)");
+  }
+  if (accessor.bufferView != -1) copy_base_elements(model, index, element_size, component_size, out, path);
+  if (accessor.sparse.isSparse) apply_sparse(model, index, element_size, component_size, out, path);
   return out;
 }
 
@@ -190,8 +229,8 @@ std::vector<Vec3> read_positions(const tinygltf::Model& model, int accessor,
     throw gltf_error(path, accessor_name(accessor) + " (POSITION) is " + type_name(a.type) + " of " +
                                component_type_name(a.componentType) +
                                "; positions must be VEC3 of FLOAT");
-  constexpr size_t kElementSize = 12;
-  std::vector<unsigned char> bytes = read_elements(model, accessor, kElementSize, path);
+  constexpr size_t kComponentSize = 4, kElementSize = 3 * kComponentSize;
+  std::vector<unsigned char> bytes = read_elements(model, accessor, kElementSize, kComponentSize, path);
   std::vector<Vec3> positions(a.count);
   for (size_t i = 0; i < a.count; ++i) {
     const unsigned char* e = &bytes[i * kElementSize];
@@ -219,7 +258,7 @@ std::vector<uint32_t> read_indices(const tinygltf::Model& model, int accessor,
     throw gltf_error(path, accessor_name(accessor) + " (indices) has component type " +
                                component_type_name(a.componentType) +
                                "; indices must be UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT");
-  std::vector<unsigned char> bytes = read_elements(model, accessor, size, path);
+  std::vector<unsigned char> bytes = read_elements(model, accessor, size, size, path);
   std::vector<uint32_t> indices(a.count);
   for (size_t i = 0; i < a.count; ++i) {
     uint32_t v = read_unsigned_le(&bytes[i * size], size);

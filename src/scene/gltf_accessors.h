@@ -1,6 +1,8 @@
 // Reading glTF accessors (glTF 2.0 section 3.6.2) with the checks tinygltf
 // leaves to its caller: dangling buffer view and buffer indices, views
-// outside their buffer, elements past the end of their view, sparse
+// outside their buffer, elements past the end of their view, a byteStride
+// smaller than the element, offsets that are not multiples of the
+// component size, sparse
 // substitutions (section 3.6.2.3) with their own ranges, component types,
 // finite positions and index ranges. Every failure throws
 // InputError("<path>: ...") naming the accessor.

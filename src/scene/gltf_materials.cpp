@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "scene/gltf_error.h"
@@ -128,7 +129,13 @@ Rgb emission(const MaterialSource& src) {
   double strength = extension_number(src, kEmissiveStrength, "emissiveStrength", 1.0);
   if (!(std::isfinite(strength) && strength >= 0))
     throw src.error("emissiveStrength " + format_number(strength) + " must be finite and non-negative");
-  return Rgb(f[0], f[1], f[2]) * strength;
+  // Radiance is carried in floats on its way to the image (Real, the EXR).
+  Rgb radiance = Rgb(f[0], f[1], f[2]) * strength;
+  constexpr double kFloatMax = std::numeric_limits<float>::max();
+  if (!(radiance.r <= kFloatMax && radiance.g <= kFloatMax && radiance.b <= kFloatMax))
+    throw src.error("emission " + format_triple(f[0], f[1], f[2]) + " x emissiveStrength " + format_number(strength) +
+                    " = " + format_triple(radiance.r, radiance.g, radiance.b) + " overflows a float");
+  return radiance;
 }
 
 // Glass: KHR_materials_ior's ior (default 1.5). Without KHR_materials_volume

@@ -1,9 +1,10 @@
 #include "scene/gltf_reader.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
-#include <cctype>
-#include <fstream>
 #include <map>
+#include <new>
 #include <utility>
 #include <vector>
 
@@ -12,8 +13,10 @@
 #include "scene/affine.h"
 #include "scene/gltf_accessors.h"
 #include "scene/gltf_error.h"
+#include "scene/gltf_load.h"
 #include "scene/gltf_materials.h"
 #include "scene/gltf_nodes.h"
+#include "util/one_line.h"
 
 namespace ps {
 namespace {
@@ -47,59 +50,6 @@ std::string plural(size_t n, const std::string& one, const std::string& many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
-// Loading ------------------------------------------------------------------
-
-// Textures are ignored (gltf_materials.h), so images are not even decoded:
-// faster, and an image stb cannot read does not fail a scene that needs none.
-bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int,
-                const unsigned char*, int, void*) {
-  return true;
-}
-
-std::string first_line(const std::string& text) {
-  std::string line = text.substr(0, text.find('\n'));
-  while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
-  return line;
-}
-
-void append_lines(const std::string& text, std::vector<std::string>& out) {
-  size_t start = 0;
-  while (start < text.size()) {
-    size_t end = std::min(text.find('\n', start), text.size());
-    std::string line = first_line(text.substr(start, end - start));
-    if (!line.empty()) out.push_back(line);
-    start = end + 1;
-  }
-}
-
-bool is_binary_gltf(const std::string& path) {
-  std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return ext == ".glb";
-}
-
-tinygltf::Model load_model(const std::string& path, std::vector<std::string>& warnings) {
-  if (!std::ifstream(path, std::ios::binary)) throw gltf_error(path, "cannot open file");
-  tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(skip_image, nullptr);
-  tinygltf::Model model;
-  std::string err, warn;
-  bool loaded = false;
-  try {
-    loaded = is_binary_gltf(path) ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
-                                  : loader.LoadASCIIFromFile(&model, &err, &warn, path);
-  } catch (const std::exception& e) {
-    throw gltf_error(path, std::string("tinygltf failed: ") + e.what());
-  }
-  // tinygltf also reports some errors while returning true: a primitive
-  // without attributes is then dropped, which would renumber every triangle
-  // after it. Refuse those as well.
-  if (!loaded || !err.empty())
-    throw gltf_error(path, err.empty() ? "tinygltf could not read the file" : first_line(err));
-  append_lines(warn, warnings);
-  return model;
-}
-
 // Extensions ---------------------------------------------------------------
 
 bool contains(const std::vector<std::string>& list, const std::string& name) {
@@ -114,13 +64,19 @@ void check_no_punctual_lights(const tinygltf::Model& model, const std::string& p
   if (present) throw gltf_error(path, "KHR_lights_punctual lights have no area; model lights as emissive meshes");
 }
 
+// Every unimplemented one named in the one message.
 void check_required_extensions(const tinygltf::Model& model, const std::string& path) {
+  std::vector<std::string> missing;
   for (const std::string& name : model.extensionsRequired) {
     bool implemented = std::any_of(std::begin(kImplementedExtensions), std::end(kImplementedExtensions),
                                    [&](const char* known) { return name == known; });
-    if (!implemented)
-      throw gltf_error(path, "requires extension " + name + ", which photonshoot does not implement");
+    if (!implemented && !contains(missing, name)) missing.push_back(name);
   }
+  if (missing.empty()) return;
+  std::string names = missing[0];
+  for (size_t k = 1; k < missing.size(); ++k) names += (k + 1 == missing.size() ? " and " : ", ") + missing[k];
+  throw gltf_error(path, "requires " + std::string(missing.size() == 1 ? "extension " : "extensions ") + names +
+                             ", which photonshoot does not implement");
 }
 
 // The default scene: `scene`, or scene 0 when absent; -1 when the file has
@@ -343,14 +299,22 @@ void add_summary_warnings(SceneBuilder& b) {
 Scene read_gltf(const std::string& path) {
   Scene scene;
   scene.path = path;
-  tinygltf::Model model = load_model(path, scene.warnings);
-  check_no_punctual_lights(model, path);
-  check_required_extensions(model, path);
+  try {
+    tinygltf::Model model = load_gltf_model(path, scene.warnings);
+    check_no_punctual_lights(model, path);
+    check_required_extensions(model, path);
 
-  SceneBuilder builder(model, scene);
-  int scene_index = default_scene_index(model, path, scene.warnings);
-  if (scene_index >= 0) walk_scene(builder, scene_index);
-  add_summary_warnings(builder);
+    SceneBuilder builder(model, scene);
+    int scene_index = default_scene_index(model, path, scene.warnings);
+    if (scene_index >= 0) walk_scene(builder, scene_index);
+    add_summary_warnings(builder);
+  } catch (const std::bad_alloc&) {
+    struct stat st {};
+    std::string size = stat(path.c_str(), &st) == 0 ? " (a file of " + std::to_string(st.st_size) + " bytes)" : "";
+    throw RunError(path + ": out of memory reading the scene" + size);
+  }
+  // Names from the file (a material's) may hold a newline.
+  for (std::string& w : scene.warnings) w = one_line(w);
   return scene;
 }
 

@@ -1,0 +1,141 @@
+#include "scene/gltf_load.h"
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdint>
+#include <new>
+
+#include "scene/gltf_error.h"
+#include "scene/gltf_json_checks.h"
+#include "util/error.h"
+#include "util/input_file.h"
+#include "util/json_reader.h"
+#include "util/one_line.h"
+
+namespace ps {
+namespace {
+
+bool is_binary_gltf(const std::string& path) {
+  std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return ext == ".glb";
+}
+
+// The directory tinygltf looks for buffer and image files in, as its own
+// LoadASCIIFromFile computes it.
+std::string base_directory(const std::string& path) {
+  size_t slash = path.find_last_of("/\\");
+  return slash == std::string::npos ? "" : path.substr(0, slash);
+}
+
+uint32_t read_u32_le(const unsigned char* p) {
+  return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
+}
+
+// The JSON tinygltf will parse: the whole .gltf, or a .glb's first chunk
+// (header: magic, version, length; chunk: length, type, data; section 4.4).
+// Empty for a .glb too short to hold its chunk, which tinygltf refuses
+// before parsing anything.
+struct JsonText {
+  const char* data = nullptr;
+  size_t size = 0;
+};
+
+JsonText json_text(const std::vector<unsigned char>& bytes, bool binary) {
+  if (!binary) return {reinterpret_cast<const char*>(bytes.data()), bytes.size()};
+  constexpr size_t kHeaderAndChunkHeader = 20;
+  if (bytes.size() < kHeaderAndChunkHeader) return {};
+  uint64_t length = read_u32_le(bytes.data() + 12);
+  if (kHeaderAndChunkHeader + length > bytes.size()) return {};
+  return {reinterpret_cast<const char*>(bytes.data() + kHeaderAndChunkHeader), size_t(length)};
+}
+
+// Textures are ignored (gltf_materials.h), so images are not even decoded:
+// faster, and an image stb cannot read does not fail a scene that needs none.
+bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int,
+                const unsigned char*, int, void*) {
+  return true;
+}
+
+// tinygltf's file callbacks, reading regular files only. Its default
+// FileExists opens the file, which blocks on a FIFO.
+bool file_exists(const std::string& path, void*) {
+  struct stat st {};
+  return stat(path.c_str(), &st) == 0;
+}
+
+bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
+  std::string problem = input_file_problem(path);
+  try {
+    if (problem.empty()) *out = read_input_file(path);
+  } catch (const InputError& e) {
+    problem = e.what();
+  }
+  if (problem.empty()) return true;
+  if (err) *err += problem;  // tinygltf adds "File read error : <path> : "
+  return false;
+}
+
+tinygltf::FsCallbacks regular_file_callbacks() {
+  return {file_exists, tinygltf::ExpandFilePath, read_whole_file, tinygltf::WriteWholeFile, nullptr};
+}
+
+std::string first_line(const std::string& text) { return one_line(text.substr(0, text.find('\n'))); }
+
+void append_lines(const std::string& text, std::vector<std::string>& out) {
+  size_t start = 0;
+  while (start < text.size()) {
+    size_t end = std::min(text.find('\n', start), text.size());
+    std::string line = one_line(text.substr(start, end - start));
+    if (!line.empty()) out.push_back(line);
+    start = end + 1;
+  }
+}
+
+}  // namespace
+
+tinygltf::Model load_gltf_model(const std::string& path, std::vector<std::string>& warnings) {
+  std::vector<unsigned char> bytes = read_input_file(path);
+  // tinygltf takes the length as an unsigned int.
+  if (bytes.size() > UINT32_MAX)
+    throw gltf_error(path, "the file's " + std::to_string(bytes.size()) +
+                               " bytes are more than the 4 GiB tinygltf reads");
+  const bool binary = is_binary_gltf(path);
+  JsonText text = json_text(bytes, binary);
+  if (text.data) {
+    JsonParseResult json = parse_json(text.data, text.size, kMaxJsonDepth);
+    if (!json.ok) throw gltf_error(path, "JSON parse error: " + json.error);
+    check_gltf_json(json.root, path);
+  }
+
+  tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(skip_image, nullptr);
+  loader.SetFsCallbacks(regular_file_callbacks());
+  tinygltf::Model model;
+  std::string err, warn;
+  bool loaded = false;
+  const std::string base_dir = base_directory(path);
+  const unsigned size = unsigned(bytes.size());
+  try {
+    loaded = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), size, base_dir)
+                    : loader.LoadASCIIFromString(&model, &err, &warn, text.data, size, base_dir);
+  } catch (const RunError&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw gltf_error(path, std::string("tinygltf failed: ") + e.what());
+  }
+  // tinygltf also reports some errors while returning true: a primitive
+  // without attributes is then dropped, which would renumber every triangle
+  // after it. Refuse those as well.
+  if (!loaded || !err.empty())
+    throw gltf_error(path, err.empty() ? "tinygltf could not read the file" : first_line(err));
+  append_lines(warn, warnings);
+  return model;
+}
+
+
+}  // namespace ps

@@ -1,0 +1,28 @@
+// A .gltf or .glb file into tinygltf's model, guarded where tinygltf is not:
+//   - the file, and every buffer or image file it names, is read only when
+//     it is a regular file (util/input_file.h);
+//   - its JSON (the whole .gltf, the JSON chunk of a .glb) is parsed first,
+//     refusing nesting deeper than kMaxJsonDepth, which real files never
+//     come near (tinygltf's recursion overflows the stack at about 20,000),
+//     and checked for what tinygltf would drop silently (gltf_json_checks.h);
+//   - tinygltf's messages are cut to one line of bounded length.
+// Throws InputError("<path>: ...") for a file that cannot be read or is
+// refused, RunError("<path>: out of memory ...") naming the file's size.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <tiny_gltf.h>
+
+namespace ps {
+
+// Arrays and objects inside one another, the root object counted: glTF
+// itself needs 6 (root, meshes, a mesh, primitives, a primitive,
+// attributes); extras and extensions may add some.
+constexpr int kMaxJsonDepth = 64;
+
+// Appends tinygltf's warnings, one line each.
+tinygltf::Model load_gltf_model(const std::string& path, std::vector<std::string>& warnings);
+
+}  // namespace ps
