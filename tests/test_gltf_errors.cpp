@@ -43,8 +43,8 @@ TEST_P(GltfError, IsRefusedWithItsOwnMessage) {
 INSTANTIATE_TEST_SUITE_P(
     HandMade, GltfError,
     testing::Values(
-        ErrorCase{"no_such_file.gltf", "cannot open file"},
-        ErrorCase{"malformed_json.gltf", "parse error"},
+        ErrorCase{"no_such_file.gltf", "cannot open file: No such file or directory"},
+        ErrorCase{"malformed_json.gltf", "JSON parse error: unexpected end of the text: expected ',' or ']' in an array at line 2, column 1"},
         ErrorCase{"missing_buffer_file.gltf", "File not found : missing_buffer_file.bin"},
         ErrorCase{"accessor_past_view.gltf", "accessor 0 reads past the end of buffer view 0"},
         ErrorCase{"view_past_buffer.gltf", "buffer view 0 (bytes 0 to 0 + 48) lies outside buffer 0 (36 bytes)"},
@@ -75,7 +75,27 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"negative_emission.gltf", "emissiveFactor (-1, 0, 0) must be finite and non-negative"},
         ErrorCase{"bad_yfov.gltf", "camera 0 has yfov 3.5; it must lie in (0, pi)"},
         ErrorCase{"camera_zero_scale.gltf", "node 1's transform collapses the view directions of camera 0"},
-        ErrorCase{"camera_parallel_up.gltf", "node 1's transform collapses the view directions of camera 0"}),
+        ErrorCase{"camera_parallel_up.gltf", "node 1's transform collapses the view directions of camera 0"},
+        ErrorCase{"stride_below_element.gltf",
+                  "accessor 0's elements of 12 bytes do not fit in buffer view 0's byteStride 4"},
+        ErrorCase{"negative_accessor_offset.gltf", "accessor 0's byteOffset (-4) must be a non-negative integer"},
+        ErrorCase{"negative_view_offset.gltf", "buffer view 0's byteOffset (-12) must be a non-negative integer"},
+        ErrorCase{"misaligned_accessor_offset.gltf",
+                  "accessor 0's byteOffset 2 is not a multiple of its component size 4"},
+        ErrorCase{"misaligned_view_offset.gltf",
+                  "accessor 0: buffer view 0's byteOffset 2 is not a multiple of the accessor's component size 4"},
+        ErrorCase{"extension_not_object.gltf",
+                  "material 0's extensions.KHR_materials_emissive_strength (5) must be an object"},
+        ErrorCase{"emission_overflows_float.gltf",
+                  "material 0 \"lamp\": emissiveFactor (1, 1, 1) x emissiveStrength 1e+39 = (1e+39, 1e+39, 1e+39) "
+                  "overflows a float"},
+        ErrorCase{"material_index_string.gltf",
+                  "mesh 0 primitive 0's material (a string) must be an integer from 0 to 2147483647"},
+        ErrorCase{"data_uri_wrong_length.gltf", "buffer 0's byteLength 40 differs from the 36 bytes of its data URI"},
+        ErrorCase{"perspective_without_yfov.gltf", "camera 0 is perspective but has no perspective.yfov"},
+        ErrorCase{"unsupported_extensions.gltf",
+                  "requires extensions KHR_texture_transform and EXT_meshopt_compression, which photonshoot does "
+                  "not implement"}),
     [](const testing::TestParamInfo<ErrorCase>& info) {
       std::string name = info.param.file;
       name = name.substr(0, name.find('.'));

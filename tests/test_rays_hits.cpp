@@ -129,6 +129,24 @@ TEST(RaysHits, BadRaysAreRefusedByIndex) {
   std::remove(path.c_str());
 }
 
+// conventions/rays-hits.md: directions are normalized, and t is measured
+// in their lengths; a longer one would report t in the wrong unit.
+TEST(RaysHits, DirectionsNotOfUnitLengthAreRefused) {
+  std::string path = temp_path("non_unit.rays");
+  Ray good = make_ray({0, 0, 0}, {0.6f, 0.8f, 0}, 0, kInfinity);
+  write_rays(path, {good, make_ray({0, 0, 0}, {2, 0, 0}, 0, 1)});
+  EXPECT_EQ(input_error([&] { read_rays(path); }),
+            path + ": ray 1 has direction (2, 0, 0) of length 2; directions must be normalized (length 1 within 0.0001)");
+  // The tolerance, 1e-4, on both sides.
+  write_rays(path, {make_ray({0, 0, 0}, {0, 0, 1.00008f}, 0, 1), make_ray({0, 0, 0}, {0, -0.99992f, 0}, 0, 1)});
+  EXPECT_EQ(read_rays(path).size(), 2u);
+  write_rays(path, {good, good, make_ray({0, 0, 0}, {0, 0, 1.00012f}, 0, 1)});
+  EXPECT_NE(input_error([&] { read_rays(path); }).find(path + ": ray 2 has direction (0, 0, 1.00012)"), std::string::npos);
+  write_rays(path, {make_ray({0, 0, 0}, {0, 0.99988f, 0}, 0, 1)});
+  EXPECT_NE(input_error([&] { read_rays(path); }).find(path + ": ray 0 has direction"), std::string::npos);
+  std::remove(path.c_str());
+}
+
 TEST(RaysHits, MissingFileAndUnwritablePath) {
   std::string missing = temp_path("does_not_exist.rays");
   EXPECT_EQ(input_error([&] { read_rays(missing); }), missing + ": cannot open file: No such file or directory");

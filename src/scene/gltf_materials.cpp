@@ -133,8 +133,9 @@ Rgb emission(const MaterialSource& src) {
   Rgb radiance = Rgb(f[0], f[1], f[2]) * strength;
   constexpr double kFloatMax = std::numeric_limits<float>::max();
   if (!(radiance.r <= kFloatMax && radiance.g <= kFloatMax && radiance.b <= kFloatMax))
-    throw src.error("emission " + format_triple(f[0], f[1], f[2]) + " x emissiveStrength " + format_number(strength) +
-                    " = " + format_triple(radiance.r, radiance.g, radiance.b) + " overflows a float");
+    throw src.error("emissiveFactor " + format_triple(f[0], f[1], f[2]) + " x emissiveStrength " +
+                    format_number(strength) + " = " + format_triple(radiance.r, radiance.g, radiance.b) +
+                    " overflows a float");
   return radiance;
 }
 

@@ -19,9 +19,11 @@ struct Cursor {
   int max_depth;
 };
 
-[[noreturn]] void fail(const Cursor& c, const std::string& what) { throw ParseFailure{c.pos, what}; }
-
 bool at_end(const Cursor& c) { return c.pos >= c.size || c.text[c.pos] == '\0'; }
+
+[[noreturn]] void fail(const Cursor& c, const std::string& what) {
+  throw ParseFailure{c.pos, at_end(c) ? "unexpected end of the text: " + what : what};
+}
 
 char peek(const Cursor& c) { return at_end(c) ? '\0' : c.text[c.pos]; }
 
@@ -111,14 +113,14 @@ std::string read_string(Cursor& c) {
   ++c.pos;  // the opening quote
   std::string out;
   while (true) {
-    if (c.pos >= c.size) fail(c, "unterminated string");
+    if (c.pos >= c.size) fail(c, "a string is not closed");
     char ch = c.text[c.pos++];
     if (ch == '"') return out;
     if (ch != '\\') {
       out += ch;
       continue;
     }
-    if (c.pos >= c.size) fail(c, "unterminated string");
+    if (c.pos >= c.size) fail(c, "a string is not closed");
     char e = c.text[c.pos++];
     switch (e) {
       case '"': out += '"'; break;
@@ -236,7 +238,7 @@ void read_value(Cursor& c, int depth, JsonValue& v) {
         read_number(c, v);
         return;
       }
-      fail(c, at_end(c) ? "unexpected end of the text" : "unexpected character");
+      fail(c, "expected a value");
   }
 }
 
