@@ -35,6 +35,7 @@
 #include "scene/emitters.h"
 #include "scene/gltf_reader.h"
 #include "util/error.h"
+#include "util/one_line.h"
 
 namespace ps {
 namespace {
@@ -72,10 +73,16 @@ std::string special_value(Rng& rng) {
   return nested(depths[pick - n]);
 }
 
-// [start, end) of every value in a JSON text (members' values and array
-// elements, at any depth), found without parsing: strings are skipped,
-// brackets matched.
-std::vector<std::pair<size_t, size_t>> value_spans(const std::string& t) {
+// A value in a JSON text: [start, end), and the member name before it
+// ("" for an array element).
+struct Span {
+  size_t start, end;
+  std::string key;
+};
+
+// Every value in a JSON text (members' values and array elements, at any
+// depth), found without parsing: strings are skipped, brackets matched.
+std::vector<Span> value_spans(const std::string& t) {
   auto skip_string = [&](size_t i) {  // i at the opening quote; returns past the closing one
     for (++i; i < t.size(); ++i) {
       if (t[i] == '\\') ++i;
@@ -100,29 +107,46 @@ std::vector<std::pair<size_t, size_t>> value_spans(const std::string& t) {
     while (i < t.size() && t[i] != ',' && t[i] != ']' && t[i] != '}' && !std::isspace((unsigned char)t[i])) ++i;
     return i;
   };
-  std::vector<std::pair<size_t, size_t>> spans;
+  std::vector<Span> spans;
   std::vector<char> open;  // the containers around position i
+  std::string key;         // the last string read: a member name when ':' follows
   for (size_t i = 0; i < t.size(); ++i) {
     char c = t[i];
     if (c == '"') {
-      i = skip_string(i) - 1;
+      size_t end = skip_string(i);
+      key = t.substr(i + 1, end - i - 2 < t.size() ? end - i - 2 : 0);
+      i = end - 1;
       continue;
     }
-    bool value_follows = c == ':' || c == '[' || (c == ',' && !open.empty() && open.back() == '[');
+    bool member = c == ':';
+    bool element = c == '[' || (c == ',' && !open.empty() && open.back() == '[');
     if (c == '[' || c == '{') open.push_back(c);
     if ((c == ']' || c == '}') && !open.empty()) open.pop_back();
-    if (!value_follows) continue;
+    if (!member && !element) continue;
     size_t v = i + 1;
     while (v < t.size() && std::isspace((unsigned char)t[v])) ++v;
-    if (v < t.size() && t[v] != ']') spans.push_back({v, value_end(v)});
+    if (v < t.size() && t[v] != ']') spans.push_back({v, value_end(v), member ? key : ""});
   }
   return spans;
+}
+
+// The member names the reader acts on: their values are swapped most.
+bool read_by_the_reader(const std::string& key) {
+  static const char* const keys[] = {
+      "byteOffset", "byteStride", "byteLength", "count", "bufferView", "buffer", "componentType", "type",
+      "indices", "material", "mode", "mesh", "camera", "children", "nodes", "scene", "attributes", "POSITION",
+      "emissiveFactor", "emissiveStrength", "baseColorFactor", "metallicFactor", "roughnessFactor", "ior",
+      "transmissionFactor", "doubleSided", "yfov", "aspectRatio", "znear", "zfar", "matrix", "translation",
+      "rotation", "scale", "extensions", "extensionsUsed", "extensionsRequired", "uri", "sparse", "primitives"};
+  for (const char* k : keys)
+    if (key == k) return true;
+  return false;
 }
 
 // One mutation of a JSON text; `what` says which, to reproduce it.
 std::string mutate_json(const std::string& text, Rng& rng, std::string& what) {
   std::string t = text;
-  uint32_t kind = below(rng, 10);
+  uint32_t kind = below(rng, 12);
   if (kind == 0) {  // truncation
     size_t at = below(rng, t.size());
     what = "cut at byte " + std::to_string(at);
@@ -138,18 +162,33 @@ std::string mutate_json(const std::string& text, Rng& rng, std::string& what) {
     }
     return t;
   }
-  std::vector<std::pair<size_t, size_t>> spans = value_spans(t);
-  auto [start, end] = spans[below(rng, spans.size())];
-  std::string by;
-  if (kind <= 7) {
-    by = special_value(rng);
-  } else {  // another value of the file, in the wrong place
-    auto [s2, e2] = spans[below(rng, spans.size())];
-    by = t.substr(s2, e2 - s2);
+  std::vector<Span> spans = value_spans(t);
+  std::string by = special_value(rng);
+  if (kind >= 10) {  // a new member in some object: extras or an extension, with that value
+    std::vector<size_t> objects;
+    for (const Span& s : spans)
+      if (t[s.start] == '{') objects.push_back(s.start + 1);
+    size_t at = objects[below(rng, objects.size())];
+    size_t next = t.find_first_not_of(" \t\r\n", at);
+    std::string member = kind == 10 ? "\"extras\":" + by : "\"extensions\":{\"KHR_materials_emissive_strength\":" + by + "}";
+    what = "inserted at byte " + std::to_string(at) + ": " + (member.size() > 60 ? member.substr(0, 60) + "..." : member);
+    return t.insert(at, member + (next != std::string::npos && t[next] == '}' ? "" : ","));
   }
-  what = "value at bytes " + std::to_string(start) + ".." + std::to_string(end) + " -> " +
+  std::vector<Span> chosen;
+  if (kind >= 6 && kind <= 8) {
+    for (const Span& s : spans)
+      if (read_by_the_reader(s.key)) chosen.push_back(s);
+  }
+  if (chosen.empty()) chosen = spans;
+  Span target = chosen[below(rng, chosen.size())];
+  if (kind == 9) {  // another value of the file, in the wrong place
+    Span other = spans[below(rng, spans.size())];
+    by = t.substr(other.start, other.end - other.start);
+  }
+  what = (target.key.empty() ? std::string("element") : "\"" + target.key + "\"") + " at bytes " +
+         std::to_string(target.start) + ".." + std::to_string(target.end) + " -> " +
          (by.size() > 40 ? by.substr(0, 40) + "... (" + std::to_string(by.size()) + " chars)" : by);
-  return t.replace(start, end - start, by);
+  return t.replace(target.start, target.end - target.start, by);
 }
 
 std::string mutate_bytes(const std::string& bytes, Rng& rng, std::string& what) {
@@ -262,8 +301,11 @@ Case rays_case(const std::string& source, uint64_t k) {
 
 // "" when the case is fine, else what is wrong with it.
 std::string error_problem(const std::string& message, const std::string& path) {
-  if (message.find('\n') != std::string::npos) return "a message of more than one line: " + message;
-  if (message.rfind(path + ": ", 0) != 0) return "a message not naming the file first: " + message;
+  std::string start = message.substr(0, 300);
+  if (message.find('\n') != std::string::npos) return "a message of more than one line: " + start;
+  if (message.rfind(path + ": ", 0) != 0) return "a message not naming the file first: " + start;
+  if (message.size() > path.size() + 2 + kMaxMessageChars + 3)
+    return "a message of " + std::to_string(message.size()) + " characters: " + start + "...";
   return "";
 }
 
@@ -307,6 +349,9 @@ std::string rays_case_problem(const std::string& path, const Scene& scene, const
   try {
     std::vector<Ray> rays = read_rays(path);
     for (size_t i = 0; i < rays.size(); ++i) {
+      // conventions/rays-hits.md: t is in units of a normalized direction.
+      if (!(std::abs(double(length(rays[i].d)) - 1) <= 1e-4))
+        return "ray " + std::to_string(i) + " was read with a direction of length " + std::to_string(length(rays[i].d));
       Hit hit;
       if (!bvh.intersect(rays[i], &hit)) continue;
       if (!(hit.t >= rays[i].tmin && hit.t <= rays[i].tmax) || !std::isfinite(hit.t))
@@ -395,6 +440,8 @@ TEST(FuzzInputs, MutatedInputsThroughTheProgramExitCleanly) {
     if (r.status != 0 && r.status != 1 && r.status != 2) problem = "exit status " + std::to_string(r.status);
     else if (error_lines(r.err) != (r.status == 0 ? 0 : 1))
       problem = std::to_string(error_lines(r.err)) + " error lines on stderr";
+    else if (r.err.size() > 3 * kMaxMessageChars * (1 + size_t(testing::line_count(r.err))))
+      problem = "a stderr of " + std::to_string(r.err.size()) + " characters";
     else if (r.status == 0 && !out.empty()) problem = non_finite(read_exr(out), "the program");
     if (problem.empty()) return;
     ADD_FAILURE() << c.description << ": photonshoot " << arguments << ": " << problem << "\n" << r.err;
