@@ -104,7 +104,7 @@ TEST(JsonReader, NumberBeyondADoubleReadsAsInfinity) {
 
 TEST(JsonReader, IntegersInRange) {
   JsonParseResult r = parse("[0, -1, 2147483647, 2147483648, 9223372036854775807, 9223372036854775808, "
-                            "-9223372036854775808, -9223372036854775809, 4.0, 1e2, -0]");
+                            "-9223372036854775808, -9223372036854775809, 4.0, 1e2, -0, 18446744073709551617]");
   ASSERT_TRUE(r.ok) << r.error;
   const auto& v = r.root.items;
   int64_t n = 0;
@@ -120,6 +120,7 @@ TEST(JsonReader, IntegersInRange) {
   EXPECT_FALSE(json_integer_in(v[8], 0, 10, &n)) << "4.0 is not an integer literal (nlohmann reads a float)";
   EXPECT_FALSE(json_integer_in(v[9], 0, 1000, &n));
   EXPECT_TRUE(json_integer_in(v[10], 0, 0, &n) && n == 0);
+  EXPECT_FALSE(json_integer_in(v[11], 0, 10, &n)) << "2^64 + 1 must not wrap around to 1";
   JsonValue text;
   text.kind = JsonValue::Kind::string;
   text.text = "4";
