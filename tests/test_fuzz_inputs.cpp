@@ -143,25 +143,29 @@ bool read_by_the_reader(const std::string& key) {
   return false;
 }
 
+// A truncation or a few bytes changed.
+std::string mutate_bytes(const std::string& bytes, Rng& rng, std::string& what) {
+  std::string b = bytes;
+  if (below(rng, 4) == 0) {
+    size_t at = below(rng, b.size());
+    what = "cut at byte " + std::to_string(at);
+    return b.substr(0, at);
+  }
+  uint32_t n = 1 + below(rng, 4);
+  what = std::to_string(n) + " byte(s) changed:";
+  for (uint32_t k = 0; k < n; ++k) {
+    size_t at = below(rng, b.size());
+    b[at] = char(rng.next_u32() & 0xff);
+    what += " " + std::to_string(at);
+  }
+  return b;
+}
+
 // One mutation of a JSON text; `what` says which, to reproduce it.
 std::string mutate_json(const std::string& text, Rng& rng, std::string& what) {
   std::string t = text;
   uint32_t kind = below(rng, 12);
-  if (kind == 0) {  // truncation
-    size_t at = below(rng, t.size());
-    what = "cut at byte " + std::to_string(at);
-    return t.substr(0, at);
-  }
-  if (kind <= 2) {  // byte changes (in the base64 too: random floats and indices)
-    uint32_t n = 1 + below(rng, 4);
-    what = std::to_string(n) + " byte(s) changed:";
-    for (uint32_t k = 0; k < n; ++k) {
-      size_t at = below(rng, t.size());
-      t[at] = char(rng.next_u32() & 0xff);
-      what += " " + std::to_string(at);
-    }
-    return t;
-  }
+  if (kind <= 2) return mutate_bytes(t, rng, what);  // in the base64 too: random floats and indices
   std::vector<Span> spans = value_spans(t);
   std::string by = special_value(rng);
   if (kind >= 10) {  // a new member in some object: extras or an extension, with that value
@@ -189,23 +193,6 @@ std::string mutate_json(const std::string& text, Rng& rng, std::string& what) {
          std::to_string(target.start) + ".." + std::to_string(target.end) + " -> " +
          (by.size() > 40 ? by.substr(0, 40) + "... (" + std::to_string(by.size()) + " chars)" : by);
   return t.replace(target.start, target.end - target.start, by);
-}
-
-std::string mutate_bytes(const std::string& bytes, Rng& rng, std::string& what) {
-  std::string b = bytes;
-  if (below(rng, 4) == 0) {
-    size_t at = below(rng, b.size());
-    what = "cut at byte " + std::to_string(at);
-    return b.substr(0, at);
-  }
-  uint32_t n = 1 + below(rng, 4);
-  what = std::to_string(n) + " byte(s) changed:";
-  for (uint32_t k = 0; k < n; ++k) {
-    size_t at = below(rng, b.size());
-    b[at] = char(rng.next_u32() & 0xff);
-    what += " " + std::to_string(at);
-  }
-  return b;
 }
 
 // The sources -------------------------------------------------------------
@@ -257,8 +244,9 @@ Case scene_case(const Source& source, uint64_t k) {
   return c;
 }
 
-// A few hundred rays from inside the Cornell box, directions normalized.
-std::string rays_source() {
+// A few hundred rays from inside the Cornell box, directions normalized,
+// made through `dir` (the test's own: tests run in parallel).
+std::string rays_source(const std::string& dir) {
   std::vector<Ray> rays;
   Rng rng(kSeed, 1u << 20);
   for (int i = 0; i < 200; ++i) {
@@ -270,7 +258,6 @@ std::string rays_source() {
     r.tmax = i % 2 ? kInfinity : 0.3f;
     rays.push_back(r);
   }
-  std::string dir = scratch_dir("fuzz-rays-source");
   write_rays(dir + "/source.rays", rays);
   return read_file_bytes(dir + "/source.rays");
 }
@@ -398,7 +385,7 @@ TEST(FuzzInputs, MutatedRaysAreTracedOrRefusedInOneLine) {
   std::string dir = scratch_dir("fuzz-rays");
   Scene scene = read_gltf(source_path("scenes/cornell.gltf"));
   Bvh bvh(scene);
-  std::string source = rays_source();
+  std::string source = rays_source(dir);
   int failures = 0;
   for (uint64_t k = 0; k < kRaysCases; ++k) {
     Case c = rays_case(source, k);
@@ -430,7 +417,7 @@ long error_lines(const std::string& err) {
 TEST(FuzzInputs, MutatedInputsThroughTheProgramExitCleanly) {
   std::string dir = scratch_dir("fuzz-cli");
   std::vector<Source> all = sources();
-  std::string rays = rays_source();
+  std::string rays = rays_source(dir);
   const char* const methods[] = {"--method pt --spp 2 --max-depth 4", "--method ups --iterations 2 --photons 300",
                                  "--method eyelight"};
   int failures = 0;

@@ -84,6 +84,8 @@ INSTANTIATE_TEST_SUITE_P(
                   "accessor 0's byteOffset 2 is not a multiple of its component size 4"},
         ErrorCase{"misaligned_view_offset.gltf",
                   "accessor 0: buffer view 0's byteOffset 2 is not a multiple of the accessor's component size 4"},
+        ErrorCase{"sparse_values_misaligned.gltf",
+                  "accessor 0's sparse values start at byte 2 of their buffer, not a multiple of their component size 4"},
         ErrorCase{"extension_not_object.gltf",
                   "material 0's extensions.KHR_materials_emissive_strength (5) must be an object"},
         ErrorCase{"emission_overflows_float.gltf",

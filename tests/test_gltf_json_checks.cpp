@@ -79,7 +79,9 @@ class GltfWrongValue : public ::testing::TestWithParam<WrongValue> {};
 // default: offset 0, no mesh, no material, an index wrapped to 1, ...).
 TEST_P(GltfWrongValue, IsRefusedNamingItsObject) {
   const WrongValue& w = GetParam();
-  std::string dir = scratch_dir("gltf-wrong-value");
+  // ctest runs the cases in parallel: one directory each.
+  std::string case_name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  std::string dir = scratch_dir("gltf-wrong-value-" + case_name.substr(case_name.find('/') + 1));
   std::string message = read_error(dir, "t.gltf", replaced(triangle_gltf(), w.from, w.to));
   EXPECT_NE(message.find(std::string("t.gltf: ") + w.message), std::string::npos) << message;
 }

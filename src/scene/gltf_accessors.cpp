@@ -166,15 +166,14 @@ void apply_sparse(const tinygltf::Model& model, int index, size_t element_size, 
   ByteSpan indices = view_bytes(model, sparse.indices.bufferView, name + "'s sparse indices", path);
   ByteSpan values = view_bytes(model, sparse.values.bufferView, name + "'s sparse values", path);
   // Section 3.6.2.3: both start at a multiple of their component size.
-  size_t index_view_offset = model.bufferViews[size_t(sparse.indices.bufferView)].byteOffset;
-  size_t value_view_offset = model.bufferViews[size_t(sparse.values.bufferView)].byteOffset;
-  if ((index_view_offset + index_offset) % index_size != 0)
-    throw gltf_error(path, name + "'s sparse indices start at byte " + std::to_string(index_view_offset + index_offset) +
-                               " of their buffer, not a multiple of their component size " + std::to_string(index_size));
-  if ((value_view_offset + value_offset) % component_size != 0)
-    throw gltf_error(path, name + "'s sparse values start at byte " + std::to_string(value_view_offset + value_offset) +
-                               " of their buffer, not a multiple of their component size " +
-                               std::to_string(component_size));
+  auto check_aligned = [&](const char* what, int view, size_t offset, size_t size) {
+    size_t start = model.bufferViews[size_t(view)].byteOffset + offset;
+    if (start % size != 0)
+      throw gltf_error(path, name + "'s sparse " + what + " start at byte " + std::to_string(start) +
+                                 " of their buffer, not a multiple of their component size " + std::to_string(size));
+  };
+  check_aligned("indices", sparse.indices.bufferView, index_offset, index_size);
+  check_aligned("values", sparse.values.bufferView, value_offset, component_size);
   if (!elements_fit(index_offset, index_size, n, index_size, indices.size))
     throw gltf_error(path, name + "'s sparse indices read past the end of buffer view " +
                                std::to_string(sparse.indices.bufferView));

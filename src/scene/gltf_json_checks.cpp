@@ -152,6 +152,12 @@ void check_value(const JsonValue& v, const Rule& rule, JsonPath& path, const std
   auto index = [&](const JsonValue& e) {
     if (!json_integer_in(e, 0, kIntMax, &n)) refuse(file, path, e, kIndexExpectation);
   };
+  auto array_of = [&](Kind element, const char* expectation, const char* element_expectation) {
+    if (!is(v, Kind::array)) refuse(file, path, v, expectation);
+    check_elements(v, false, path, [&](const JsonValue& e) {
+      if (!is(e, element)) refuse(file, path, e, element_expectation);
+    });
+  };
   switch (rule.expect) {
     case Expect::size:
       if (!json_integer_in(v, 0, kSizeMax, &n)) refuse(file, path, v, "a non-negative integer");
@@ -169,22 +175,12 @@ void check_value(const JsonValue& v, const Rule& rule, JsonPath& path, const std
     case Expect::string:
       if (!is(v, Kind::string)) refuse(file, path, v, "a string");
       return;
-    case Expect::numbers:
-      if (!is(v, Kind::array)) refuse(file, path, v, "an array of numbers");
-      check_elements(v, false, path, [&](const JsonValue& e) {
-        if (!is(e, Kind::number)) refuse(file, path, e, "a number");
-      });
-      return;
+    case Expect::numbers: array_of(Kind::number, "an array of numbers", "a number"); return;
     case Expect::indices:
       if (!is(v, Kind::array)) refuse(file, path, v, "an array of indices");
       check_elements(v, false, path, index);
       return;
-    case Expect::strings:
-      if (!is(v, Kind::array)) refuse(file, path, v, "an array of strings");
-      check_elements(v, false, path, [&](const JsonValue& e) {
-        if (!is(e, Kind::string)) refuse(file, path, e, "a string");
-      });
-      return;
+    case Expect::strings: array_of(Kind::string, "an array of strings", "a string"); return;
     case Expect::index_map:
       if (!is(v, Kind::object)) refuse(file, path, v, "an object of accessor indices");
       check_elements(v, true, path, index);

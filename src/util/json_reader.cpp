@@ -158,39 +158,39 @@ void enter(Cursor& c, int depth) {
     fail(c, "arrays and objects nested deeper than " + std::to_string(c.max_depth) + " levels");
 }
 
-void read_array(Cursor& c, int depth, JsonValue& v) {
+// Past the opening bracket of an array or object; true when it closes at
+// once (empty).
+bool open_container(Cursor& c, int depth, JsonValue& v, JsonValue::Kind kind, char close) {
   enter(c, depth);
-  v.kind = JsonValue::Kind::array;
+  v.kind = kind;
   ++c.pos;
   skip_whitespace(c);
-  if (peek(c) == ']') {
-    ++c.pos;
-    return;
-  }
-  while (true) {
+  if (peek(c) != close) return false;
+  ++c.pos;
+  return true;
+}
+
+// After an element or member: true when `close` ends the container, false
+// at the ',' before the next.
+bool container_closes(Cursor& c, char close, const char* what) {
+  skip_whitespace(c);
+  char ch = peek(c);
+  if (ch != close && ch != ',') fail(c, std::string("expected ',' or '") + close + "' in " + what);
+  ++c.pos;
+  return ch == close;
+}
+
+void read_array(Cursor& c, int depth, JsonValue& v) {
+  if (open_container(c, depth, v, JsonValue::Kind::array, ']')) return;
+  do {
     v.items.emplace_back();
     read_value(c, depth, v.items.back());
-    skip_whitespace(c);
-    char ch = peek(c);
-    ++c.pos;
-    if (ch == ']') return;
-    if (ch != ',') {
-      --c.pos;
-      fail(c, "expected ',' or ']' in an array");
-    }
-  }
+  } while (!container_closes(c, ']', "an array"));
 }
 
 void read_object(Cursor& c, int depth, JsonValue& v) {
-  enter(c, depth);
-  v.kind = JsonValue::Kind::object;
-  ++c.pos;
-  skip_whitespace(c);
-  if (peek(c) == '}') {
-    ++c.pos;
-    return;
-  }
-  while (true) {
+  if (open_container(c, depth, v, JsonValue::Kind::object, '}')) return;
+  do {
     skip_whitespace(c);
     if (peek(c) != '"') fail(c, "expected a member name in an object");
     v.keys.push_back(read_string(c));
@@ -199,15 +199,7 @@ void read_object(Cursor& c, int depth, JsonValue& v) {
     ++c.pos;
     v.items.emplace_back();
     read_value(c, depth, v.items.back());
-    skip_whitespace(c);
-    char ch = peek(c);
-    ++c.pos;
-    if (ch == '}') return;
-    if (ch != ',') {
-      --c.pos;
-      fail(c, "expected ',' or '}' in an object");
-    }
-  }
+  } while (!container_closes(c, '}', "an object"));
 }
 
 // `depth`: arrays and objects around this value.
