@@ -3,7 +3,9 @@
 // in conventions/rays-hits.md, sparse accessors applied, perspective
 // cameras in node order, materials mapped to diffuse / mirror / glass /
 // emitter. Everything tinygltf does not check (ranges, finiteness, index
-// types, dangling indices, required extensions) is checked here.
+// types, dangling indices, required extensions) is checked here; what must
+// be checked before tinygltf parses (nesting depth, values it would drop,
+// files that are not regular) in scene/gltf_load.h.
 #pragma once
 
 #include <string>
@@ -12,9 +14,10 @@
 
 namespace ps {
 
-// Reads a .gltf or .glb file. Throws InputError("<path>: <problem>") on
-// anything malformed or unsupported; geometry-only commands accept a scene
-// without camera or emitter.
+// Reads a .gltf or .glb file. Throws InputError("<path>: <problem>"), one
+// line, on anything malformed or unsupported, and RunError("<path>: out of
+// memory ...") naming the file's size when it does not fit in memory;
+// geometry-only commands accept a scene without camera or emitter.
 Scene read_gltf(const std::string& path);
 
 // What rendering needs on top: the camera `camera_index` exists and is
