@@ -72,6 +72,7 @@ bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const st
     if (problem.empty()) *out = read_input_file(path);
   } catch (const InputError& e) {
     problem = e.what();
+    if (problem.rfind(path + ": ", 0) == 0) problem.erase(0, path.size() + 2);
   }
   if (problem.empty()) return true;
   if (err) *err += problem;  // tinygltf adds "File read error : <path> : "
@@ -136,6 +137,5 @@ tinygltf::Model load_gltf_model(const std::string& path, std::vector<std::string
   append_lines(warn, warnings);
   return model;
 }
-
 
 }  // namespace ps

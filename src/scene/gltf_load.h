@@ -7,7 +7,7 @@
 //     and checked for what tinygltf would drop silently (gltf_json_checks.h);
 //   - tinygltf's messages are cut to one line of bounded length.
 // Throws InputError("<path>: ...") for a file that cannot be read or is
-// refused, RunError("<path>: out of memory ...") naming the file's size.
+// refused, RunError("<path>: out of memory ...") when its bytes do not fit.
 #pragma once
 
 #include <string>
