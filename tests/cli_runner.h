@@ -17,8 +17,9 @@ struct CliResult {
   std::string output;  // stdout and stderr together
 };
 
-inline CliResult run_cli(const std::string& arguments) {
-  std::string command = std::string(PHOTONSHOOT_BINARY) + " " + arguments + " 2>&1";
+// `prefix` is shell text run first in the same shell, e.g. "ulimit -f 1;".
+inline CliResult run_cli_in_shell(const std::string& prefix, const std::string& arguments) {
+  std::string command = prefix + " " + std::string(PHOTONSHOOT_BINARY) + " " + arguments + " 2>&1";
   CliResult r;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return r;
@@ -29,6 +30,8 @@ inline CliResult run_cli(const std::string& arguments) {
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   return r;
 }
+
+inline CliResult run_cli(const std::string& arguments) { return run_cli_in_shell("", arguments); }
 
 inline std::string read_file_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

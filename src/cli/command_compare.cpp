@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "cli/commands.h"
+#include "cli/output_paths.h"
 #include "image/exr_io.h"
 #include "image/metrics.h"
 #include "image/png_preview.h"
@@ -10,6 +11,9 @@
 namespace ps {
 
 int run_compare(const Args& args) {
+  if (args.has(option::diff))
+    check_outputs({{"the reference", args.positional[0]}, {"the test image", args.positional[1]}},
+                  {{"--diff", args.text(option::diff)}, {"the PNG preview of --diff", preview_path_for(args.text(option::diff))}});
   Image reference = read_exr(args.positional[0]);
   Image test = read_exr(args.positional[1]);
   ImageMetrics m = compare_images(reference, test);

@@ -3,9 +3,10 @@
 // preview and, if asked, the statistics and dumps.
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <memory>
 
 #include "cli/commands.h"
+#include "cli/output_paths.h"
 #include "geometry/bvh.h"
 #include "image/exr_io.h"
 #include "image/png_preview.h"
@@ -17,7 +18,9 @@
 #include "sppm/progressive_run.h"
 #include "sppm/sppm_dump.h"
 #include "sppm/sppm_renderer.h"
+#include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/interrupt.h"
 #include "util/json_writer.h"
 #include "util/memory.h"
 #include "util/timer.h"
@@ -25,19 +28,6 @@
 namespace ps {
 
 namespace {
-
-void write_text_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text << "\n";
-  if (!out) throw RunError(path + ": cannot write file");
-}
-
-void make_parent_directory(const std::string& path) {
-  std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  std::error_code ec;
-  if (!parent.empty()) std::filesystem::create_directories(parent, ec);
-  if (ec) throw RunError(parent.string() + ": cannot create directory: " + ec.message());
-}
 
 // "out/cornell.exr" -> "out/cornell": where the run's side files go.
 std::string output_stem(const std::string& out_path) {
@@ -49,7 +39,51 @@ struct MethodResult {
   Image image;
   JsonObject counters;
   JsonObject timings;
+  std::unique_ptr<SppmRenderer> sppm;  // the SPPM methods: kept for --dump
+  std::string stage;                   // what made the image, for a non-finite pixel's message
 };
+
+// The files a render writes, checked before it starts (README, "Outputs").
+struct RenderFiles {
+  std::string out, png, stats, dump;
+};
+
+RenderFiles check_render_files(const Args& args, const std::string& scene_path) {
+  RenderFiles f;
+  f.out = args.text(option::out);
+  if (f.out.empty()) throw InputError("--out: needs a file name");
+  if (!has_exr_extension(f.out))
+    throw InputError(f.out + ": --out must name an .exr file (the PNG preview is written beside it)");
+  f.png = preview_path_for(f.out);
+  std::vector<NamedPath> inputs = {{"the scene", scene_path}};
+  std::vector<NamedPath> outputs = {{"--out", f.out}, {"the PNG preview of --out", f.png}};
+  if (args.method & kSppmMethods) {
+    if (args.has(option::reference)) {
+      inputs.push_back({"--reference", args.text(option::reference)});
+      outputs.push_back({"the convergence CSV of --reference", output_stem(f.out) + ".convergence.csv"});
+    }
+    if (args.has(option::dump)) f.dump = args.text(option::dump);
+  }
+  if (args.has(option::stats)) {
+    f.stats = args.text(option::stats);
+    outputs.push_back({"--stats", f.stats});
+  }
+  check_outputs(inputs, outputs);
+  if (!f.dump.empty()) check_output_directory({"--dump", f.dump});
+  return f;
+}
+
+// --dump DIR after the image (a failing dump never loses the render); its
+// message names the option.
+void write_dumps(const SppmRenderer& renderer, int width, int height, const std::string& dir) {
+  try {
+    dump_sppm_state(renderer, width, height, dir);
+    if (renderer.maps()) dump_importance_maps(*renderer.maps(), dir);
+    dump_photon_distribution(renderer.photons_per_pixel(), width, height, dir + "/photon_distribution");
+  } catch (const RunError& e) {
+    throw RunError("--dump " + dir + ": " + e.what());
+  }
+}
 
 // What pt and the SPPM methods share, read once.
 struct PathOptions {
@@ -71,6 +105,7 @@ MethodResult render_pt(const RenderContext& ctx, const Args& args, const PathOpt
   PathTracerStats s;
   MethodResult r;
   r.image = render_path_traced(ctx, pt, &s);
+  r.stage = "path tracing";
   r.counters.add("camera_rays", s.camera_rays).add("extension_rays", s.extension_rays).add("shadow_rays", s.shadow_rays);
   return r;
 }
@@ -114,30 +149,26 @@ MethodResult render_sppm(const RenderContext& ctx, const Args& args, const PathO
   run.checkpoint_prefix = output_stem(args.text(option::out));
   Image reference;
   if (args.has(option::reference)) {
-    reference = read_exr(args.text(option::reference));
+    const std::string& reference_path = args.text(option::reference);
+    reference = read_exr(reference_path);
     if (reference.width != ctx.width || reference.height != ctx.height)
-      throw InputError(args.text(option::reference) + ": reference is " + std::to_string(reference.width) + "x" +
+      throw InputError(reference_path + ": reference is " + std::to_string(reference.width) + "x" +
                        std::to_string(reference.height) + ", the render " + std::to_string(ctx.width) + "x" +
                        std::to_string(ctx.height));
+    const std::string bad = first_non_finite_pixel(reference);
+    if (!bad.empty()) throw InputError(reference_path + ": --reference " + bad + "; errors against it would be NaN");
     run.reference = &reference;
   }
 
-  SppmRenderer renderer(ctx, sppm);
-  try {
-    run_progressive(renderer, run);
-  } catch (const InputError& e) {  // the first iteration's R_0 needs visible surfaces
-    throw InputError(scene_path + ": " + e.what());
-  }
-  for (const std::string& w : renderer.warnings()) std::fprintf(stderr, "%s: warning: %s\n", scene_path.c_str(), w.c_str());
-  if (args.has(option::dump)) {
-    const std::string dir = args.text(option::dump);
-    dump_sppm_state(renderer, ctx.width, ctx.height, dir);
-    if (renderer.maps()) dump_importance_maps(*renderer.maps(), dir);
-    dump_photon_distribution(renderer.photons_per_pixel(), ctx.width, ctx.height, dir + "/photon_distribution");
-  }
-
   MethodResult r;
+  r.sppm = std::make_unique<SppmRenderer>(ctx, sppm);
+  SppmRenderer& renderer = *r.sppm;
+  catch_interrupts();  // SIGINT, SIGTERM: stop after this iteration, write what is done
+  run_progressive(renderer, run);
+  for (const std::string& w : renderer.warnings()) std::fprintf(stderr, "%s: warning: %s\n", scene_path.c_str(), w.c_str());
+
   r.image = renderer.image();
+  r.stage = "the SPPM radiance estimate (converted to float)";
   add_counters(renderer, &r.counters);
   add_timings(renderer.stats().timings, &r.timings);
   r.image.metadata = {{"iterations_run", std::to_string(renderer.iterations())},
@@ -155,8 +186,7 @@ int run_render(const Args& args) {
   const int height = int(args.integer(option::height));
   const int camera_index = int(args.integer(option::camera));
   const double exposure = args.real(option::exposure);
-  const std::string out_path = args.text(option::out);
-  if (out_path.empty()) throw InputError("--out: needs a file name");
+  const RenderFiles files = check_render_files(args, scene_path);
 
   Timer total;
   Scene scene = read_gltf(scene_path);
@@ -169,11 +199,11 @@ int run_render(const Args& args) {
   EmitterTable emitters = build_emitter_table(scene);
   RenderContext ctx{scene, bvh, emitters, scene.cameras[size_t(camera_index)], width, height};
 
-  make_parent_directory(out_path);
   Timer render_timer;
   MethodResult result;
   if (args.method == kEyelight) {
     result.image = render_eye_light(ctx);
+    result.stage = "the eye-light preview";
   } else {
     const PathOptions path = path_options_from(args);
     result = args.method == kPt ? render_pt(ctx, args, path) : render_sppm(ctx, args, path, scene_path);
@@ -181,14 +211,18 @@ int run_render(const Args& args) {
   double render_seconds = render_timer.seconds();
 
   Image& image = result.image;
+  const std::string bad = first_non_finite_pixel(image);
+  if (!bad.empty()) throw RunError(scene_path + ": " + bad + " after " + result.stage + "; nothing written");
+  const int signal = interrupt_signal();
+  if (signal) image.metadata.emplace_back("interrupted", interrupt_name(signal));
   image.metadata.insert(image.metadata.end(), {{"version", PHOTONSHOOT_VERSION}, {"scene", scene_path},
                                                {"render_seconds", std::to_string(render_seconds)}});
   for (const auto& [name, value] : args.values) image.metadata.emplace_back(name.substr(2), value);
-  write_exr(out_path, image);
-  std::string png_path = preview_path_for(out_path);
-  write_png_preview(png_path, image, exposure);
+  // The image first, its preview, the statistics, then the dumps.
+  write_exr(files.out, image);
+  write_png_preview(files.png, image, exposure);
 
-  if (args.has(option::stats)) {
+  if (!files.stats.empty()) {
     JsonObject params;
     for (const auto& [name, value] : args.values) params.add(name.substr(2), value);
     result.counters.add("triangles", uint64_t(scene.triangles.size()))
@@ -197,13 +231,19 @@ int run_render(const Args& args) {
     result.timings.add("bvh_build_seconds", build_seconds).add("render_seconds", render_seconds)
         .add("total_seconds", total.seconds()).add("peak_memory_mib", peak_memory_mib());
     JsonObject stats;
-    stats.add("version", PHOTONSHOOT_VERSION).add("scene", scene_path).add("method", method)
-        .add("parameters", params).add("counters", result.counters).add("timings", result.timings);
-    make_parent_directory(args.text(option::stats));
-    write_text_file(args.text(option::stats), stats.str());
+    stats.add("version", PHOTONSHOOT_VERSION).add("scene", scene_path).add("method", method);
+    if (signal) stats.add("interrupted", interrupt_name(signal));
+    stats.add("parameters", params).add("counters", result.counters).add("timings", result.timings);
+    write_file_atomically(files.stats, stats.str() + "\n");
   }
-  std::printf("wrote %s and %s (%dx%d, %s, %.2f s)\n", out_path.c_str(), png_path.c_str(), width, height, method.c_str(),
-              render_seconds);
+  if (result.sppm && !files.dump.empty()) write_dumps(*result.sppm, width, height, files.dump);
+  std::printf("wrote %s and %s (%dx%d, %s, %.2f s)\n", files.out.c_str(), files.png.c_str(), width, height,
+              method.c_str(), render_seconds);
+  if (signal) {
+    std::fprintf(stderr, "photonshoot render: interrupted by %s: wrote the %lld iterations done\n",
+                 interrupt_name(signal), (long long)result.sppm->iterations());
+    return 128 + signal;
+  }
   return 0;
 }
 

@@ -2,20 +2,23 @@
 // every ray, in the formats of notes/formats.md ("Rays and hits"), so faster
 // implementations can check their tracing against this one.
 #include <cstdio>
-#include <fstream>
 
 #include "cli/commands.h"
+#include "cli/output_paths.h"
 #include "geometry/bvh.h"
 #include "geometry/trace_batch.h"
 #include "io/rays_hits.h"
 #include "scene/gltf_reader.h"
-#include "util/error.h"
+#include "util/atomic_file.h"
 #include "util/json_writer.h"
 #include "util/timer.h"
 
 namespace ps {
 
 int run_trace_rays(const Args& args) {
+  std::vector<NamedPath> outputs = {{"the hits file", args.positional[2]}};
+  if (args.has(option::stats)) outputs.push_back({"--stats", args.text(option::stats)});
+  check_outputs({{"the scene", args.positional[0]}, {"the rays file", args.positional[1]}}, outputs);
   Scene scene = read_gltf(args.positional[0]);
   for (const std::string& w : scene.warnings) std::fprintf(stderr, "%s: warning: %s\n", args.positional[0].c_str(), w.c_str());
   std::vector<Ray> rays = read_rays(args.positional[1]);
@@ -35,9 +38,7 @@ int run_trace_rays(const Args& args) {
     JsonObject o;
     o.add("rays", uint64_t(stats.rays)).add("hits", uint64_t(stats.hits)).add("triangles", uint64_t(scene.triangles.size()))
         .add("build_seconds", build_seconds).add("trace_seconds", stats.trace_seconds).add("mrays_per_second", mrays);
-    std::ofstream out(args.text(option::stats));
-    out << o.str() << "\n";
-    if (!out) throw RunError(args.text(option::stats) + ": cannot write file");
+    write_file_atomically(args.text(option::stats), o.str() + "\n");
   }
   return 0;
 }

@@ -1,5 +1,6 @@
 // photonshoot: the command line. Dispatches to a command; turns errors into
 // one line on stderr and the exit status (0 ok, 1 failed run, 2 bad input).
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <stdexcept>
@@ -27,6 +28,9 @@ const Command kCommands[] = {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A file-size limit then fails the write (EFBIG), which names the file
+  // and exits 1, instead of killing the process mid-file.
+  std::signal(SIGXFSZ, SIG_IGN);
   std::vector<std::string> words(argv + 1, argv + argc);
   if (words.empty() || words[0] == "--help" || words[0] == "-h" || words[0] == "help") {
     std::fputs(ps::help_text("").c_str(), words.empty() ? stderr : stdout);

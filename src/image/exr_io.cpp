@@ -8,10 +8,12 @@
 #include <OpenEXR/ImfCompression.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfIO.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStringAttribute.h>
 
+#include "util/atomic_file.h"
 #include "util/error.h"
 
 namespace ps {
@@ -53,6 +55,20 @@ void check_writable(const Image& image) {
       throw std::runtime_error("metadata key '" + key + "' appears twice");
 }
 
+// OpenEXR's output stream over an AtomicFile: every write is checked. The
+// library writes its offset table from OutputFile's destructor and swallows
+// errors there; the AtomicFile remembers them and commit() reports them.
+class AtomicExrStream : public Imf::OStream {
+ public:
+  explicit AtomicExrStream(AtomicFile& file) : Imf::OStream(file.target().c_str()), file_(file) {}
+  void write(const char c[], int n) override { file_.write(c, size_t(n)); }
+  uint64_t tellp() override { return file_.tell(); }
+  void seekp(uint64_t pos) override { file_.seek(pos); }
+
+ private:
+  AtomicFile& file_;
+};
+
 }  // namespace
 
 void write_exr(const std::string& path, const Image& image) {
@@ -78,9 +94,16 @@ void write_exr(const std::string& path, const Image& image) {
       frame_buffer.insert(kChannelNames[c],
                           Imf::Slice(Imf::FLOAT, base + c * sizeof(float), x_stride, y_stride));
 
-    Imf::OutputFile file(path.c_str(), header, kExrThreads);
-    file.setFrameBuffer(frame_buffer);
-    file.writePixels(image.height);
+    AtomicFile target(path);
+    {
+      AtomicExrStream stream(target);
+      Imf::OutputFile file(stream, header, kExrThreads);
+      file.setFrameBuffer(frame_buffer);
+      file.writePixels(image.height);
+    }
+    target.commit();
+  } catch (const RunError&) {
+    throw;
   } catch (const std::exception& e) {
     throw RunError(path + ": cannot write EXR: " + without_quoted_path(e.what(), path));
   }

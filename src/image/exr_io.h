@@ -15,8 +15,11 @@ inline constexpr const char* kExrMetadataPrefix = "photonshoot/";
 // Writes R, G, B as 32-bit FLOAT (not HALF: ground-truth comparisons must see
 // every bit the renderer produced), scanlines, ZIP compression; each metadata
 // pair becomes a string attribute "photonshoot/<key>". Writing the same Image
-// twice gives byte-identical files.
-// Throws RunError("<path>: cannot write EXR: <reason>").
+// twice gives byte-identical files. The file appears whole or not at all
+// (util/atomic_file.h): a failed write leaves the previous file as it was.
+// Throws RunError("<path>: cannot write EXR: <reason>") for an image it
+// cannot encode, RunError("<path>: cannot write: <reason>") when the file
+// system refuses the bytes.
 void write_exr(const std::string& path, const Image& image);
 
 // Reads channels R, G, B of any pixel type as float, and the "photonshoot/*"

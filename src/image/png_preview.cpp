@@ -7,6 +7,7 @@
 
 #include <stb/stb_image_write.h>
 
+#include "util/atomic_file.h"
 #include "util/error.h"
 
 namespace ps {
@@ -42,19 +43,35 @@ void write_png_preview(const std::string& path, const Image& image, double expos
   std::vector<uint8_t> bytes(values);
   for (size_t i = 0; i < values; ++i) bytes[i] = preview_byte(image.rgb[i], exposure_stops);
 
+  // stb's own file writer does not check fwrite: it hands us the bytes, we
+  // write them through the AtomicFile, which checks every write.
+  AtomicFile file(path);
+  auto write_bytes = [](void* context, void* data, int size) {
+    AtomicFile& out = *static_cast<AtomicFile*>(context);
+    if (!out.failed()) {
+      try {
+        out.write(data, size_t(size));
+      } catch (const RunError&) {  // remembered by the file, reported by commit()
+      }
+    }
+  };
   const int row_bytes = 3 * image.width;
-  if (stbi_write_png(path.c_str(), image.width, image.height, 3, bytes.data(), row_bytes) == 0)
-    throw RunError(failure + "stb_image_write failed (unwritable path or disk full)");
+  if (stbi_write_png_to_func(write_bytes, &file, image.width, image.height, 3, bytes.data(), row_bytes) == 0 &&
+      !file.failed())
+    throw RunError(failure + "stb_image_write could not encode the image");
+  file.commit();
+}
+
+bool has_exr_extension(const std::string& path) {
+  const std::string extension = ".exr";
+  if (path.size() < extension.size()) return false;
+  std::string tail = path.substr(path.size() - extension.size());
+  std::transform(tail.begin(), tail.end(), tail.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return tail == extension;
 }
 
 std::string preview_path_for(const std::string& exr_path) {
-  const std::string extension = ".exr";
-  if (exr_path.size() >= extension.size()) {
-    std::string tail = exr_path.substr(exr_path.size() - extension.size());
-    std::transform(tail.begin(), tail.end(), tail.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
-    if (tail == extension) return exr_path.substr(0, exr_path.size() - extension.size()) + ".png";
-  }
+  if (has_exr_extension(exr_path)) return exr_path.substr(0, exr_path.size() - 4) + ".png";
   return exr_path + ".png";
 }
 

@@ -18,9 +18,14 @@ double srgb_encode(double linear);
 // negatives and NaN to 0, encode with srgb_encode, clamp to [0, 1], round.
 uint8_t preview_byte(float linear, double exposure_stops);
 
-// Writes the image as an RGB PNG through preview_byte.
-// Throws RunError("<path>: cannot write PNG preview: <reason>").
+// Writes the image as an RGB PNG through preview_byte, whole or not at all
+// (util/atomic_file.h). Throws RunError("<path>: cannot write PNG preview:
+// <reason>") for an image it cannot encode, RunError("<path>: cannot write:
+// <reason>") when the file system refuses the bytes.
 void write_png_preview(const std::string& path, const Image& image, double exposure_stops);
+
+// The name ends in ".exr", in any letter case.
+bool has_exr_extension(const std::string& path);
 
 // "out/cornell.exr" -> "out/cornell.png"; a path not ending in ".exr" (in any
 // letter case) gets ".png" appended.

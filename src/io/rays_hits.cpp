@@ -5,6 +5,7 @@
 #include <fstream>
 #include <limits>
 
+#include "util/atomic_file.h"
 #include "util/error.h"
 
 namespace ps {
@@ -52,12 +53,11 @@ std::vector<unsigned char> read_file(const std::string& path) {
   return bytes;
 }
 
+// Whole or not at all (util/atomic_file.h).
 void write_file(const std::string& path, const std::vector<unsigned char>& bytes) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw RunError(path + ": cannot open file for writing");
-  out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-  out.close();
-  if (!out) throw RunError(path + ": write failed");
+  AtomicFile out(path);
+  out.write(bytes.data(), bytes.size());
+  out.commit();
 }
 
 void check_size(const std::string& path, size_t size, size_t record, const char* what) {

@@ -65,7 +65,8 @@ void MetropolisShooter::count_candidate(const ChainPath& p, const PassView& view
 }
 
 ChainPassRecord MetropolisShooter::run_pass(int64_t iteration, int64_t steps, const std::vector<HitPoint>& hit_points,
-                                            const HitPointKdTree& tree, Real r_vis, PhotonSums* sums) {
+                                            const HitPointKdTree& tree, Real r_vis, PhotonSums* sums,
+                                            const Deadline& deadline) {
   if (tree.max_radius() > r_vis)
     throw std::logic_error("Section 4.3: the visibility radius must be >= every gather radius");
   if (method_ == PhotonShooting::ours && m_of_pixel_.size() != size_t(ctx_.width) * size_t(ctx_.height))
@@ -96,7 +97,8 @@ ChainPassRecord MetropolisShooter::run_pass(int64_t iteration, int64_t steps, co
     if (method_ == PhotonShooting::ours) normalization_.add_uniform_path(y.F);  // Eq. (11)
   };
   const ChainCounters before = chain_.counters();
-  for (int64_t k = 0; k < steps; ++k) {
+  int64_t k = 0;
+  for (; k < steps && !deadline.stops_before(k); ++k) {
     chain_.step(rng_, trace_and_evaluate, on_uniform);
     const ChainPath& x = chain_.current();
     if (!(x.F > 0)) continue;  // re-evaluated to F = 0: it adds nothing (r_vis >= every radius)
@@ -107,7 +109,7 @@ ChainPassRecord MetropolisShooter::run_pass(int64_t iteration, int64_t steps, co
   if (method_ == PhotonShooting::ours) normalization_.end_iteration();
 
   const ChainCounters& after = chain_.counters();
-  record_.steps = uint64_t(steps);
+  record_.steps = uint64_t(k);
   record_.exchanges = after.exchanges_accepted - before.exchanges_accepted;
   record_.mutations = after.mutations - before.mutations;
   record_.mutations_accepted = after.mutations_accepted - before.mutations_accepted;

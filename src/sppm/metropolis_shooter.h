@@ -21,6 +21,7 @@
 #include "render/render_context.h"
 #include "sppm/photon_gather.h"
 #include "sppm/photon_path.h"
+#include "util/deadline.h"
 #include "util/option_table.h"
 
 namespace ps {
@@ -76,9 +77,12 @@ class MetropolisShooter {
   // states into *sums. r_vis must be >= every hit point's gather radius
   // (the tree's largest) or photons could count through paths the target
   // calls invisible; that is checked (std::logic_error). Throws RunError
-  // naming the scene when no first state is found.
+  // naming the scene when no first state is found. Once the deadline has
+  // passed (util/deadline.h) the pass ends after fewer steps; the record's
+  // steps are those run, the N of Eq. (3) for this pass.
   ChainPassRecord run_pass(int64_t iteration, int64_t steps, const std::vector<HitPoint>& hit_points,
-                           const HitPointKdTree& tree, Real r_vis, PhotonSums* sums);
+                           const HitPointKdTree& tree, Real r_vis, PhotonSums* sums,
+                           const Deadline& deadline = Deadline());
 
   // What the recorded flux is multiplied by at display time; 0 until known.
   double image_scale() const;

@@ -1,44 +1,51 @@
 #include "sppm/progressive_run.h"
 
 #include <cstdio>
-#include <fstream>
+#include <memory>
 
 #include "image/exr_io.h"
 #include "image/metrics.h"
-#include "util/error.h"
+#include "util/atomic_file.h"
+#include "util/deadline.h"
+#include "util/interrupt.h"
 #include "util/timer.h"
 
 namespace ps {
 
 namespace {
 
-void write_convergence_row(std::ofstream& csv, const SppmRenderer& renderer, const Image& reference, const Image& image,
+void write_convergence_row(AtomicFile& csv, const SppmRenderer& renderer, const Image& reference, const Image& image,
                            double render_seconds) {
   ImageMetrics m = compare_images(reference, image);
   char row[256];
   std::snprintf(row, sizeof row, "%lld,%llu,%.6f,%.9g,%.9g\n", (long long)renderer.iterations(),
                 (unsigned long long)renderer.photon_paths(), render_seconds, m.rmse, m.relmse);
-  csv << row;
+  csv.write(row);
+  csv.flush();  // rows reach the temporary file as they are written
 }
 
 }  // namespace
 
 double run_progressive(SppmRenderer& renderer, const ProgressiveRunSettings& settings) {
-  std::ofstream csv;
+  // Written to a temporary file beside the target, renamed at the end of
+  // the run (interrupted too); a failed run leaves the previous CSV.
+  std::unique_ptr<AtomicFile> csv;
   if (settings.reference) {
-    std::string path = settings.checkpoint_prefix + ".convergence.csv";
-    csv.open(path);
-    if (!csv) throw RunError(path + ": cannot write file");
-    csv << "iteration,photon_paths,render_seconds,rmse,relmse\n";
+    csv = std::make_unique<AtomicFile>(settings.checkpoint_prefix + ".convergence.csv");
+    csv->write("iteration,photon_paths,render_seconds,rmse,relmse\n");
+    csv->flush();
   }
   double render_seconds = 0;
   double last_drawn = -1;
   for (;;) {
     bool iterations_done = settings.iterations > 0 && renderer.iterations() >= settings.iterations;
     bool time_done = settings.seconds > 0 && render_seconds >= settings.seconds;
-    if (iterations_done || time_done) break;
+    bool interrupted = renderer.iterations() > 0 && interrupt_signal() != 0;
+    if (iterations_done || time_done || interrupted) break;
+    // The photon pass ends early once the budget left is spent (or on an interrupt).
+    const Deadline deadline(settings.seconds > 0 ? settings.seconds - render_seconds : 0.0);
     Timer t;
-    renderer.run_iteration();
+    renderer.run_iteration(deadline);
     render_seconds += t.seconds();
     const int64_t i = renderer.iterations();
     if (!settings.quiet && i == 1) std::fprintf(stderr, "sppm: initial radius R_0 = %.6g m\n", renderer.initial_radius());
@@ -50,7 +57,7 @@ double run_progressive(SppmRenderer& renderer, const ProgressiveRunSettings& set
     }
     if (settings.reference && is_checkpoint(i)) {
       Image image = renderer.image();
-      write_convergence_row(csv, renderer, *settings.reference, image, render_seconds);
+      write_convergence_row(*csv, renderer, *settings.reference, image, render_seconds);
       char name[32];
       std::snprintf(name, sizeof name, ".iter%04lld.exr", (long long)i);
       write_exr(settings.checkpoint_prefix + name, image);
@@ -59,7 +66,8 @@ double run_progressive(SppmRenderer& renderer, const ProgressiveRunSettings& set
   // The last iteration ends the curve even when it is no checkpoint (a
   // time budget rarely ends on a power of two).
   if (settings.reference && renderer.iterations() > 0 && !is_checkpoint(renderer.iterations()))
-    write_convergence_row(csv, renderer, *settings.reference, renderer.image(), render_seconds);
+    write_convergence_row(*csv, renderer, *settings.reference, renderer.image(), render_seconds);
+  if (csv) csv->commit();
   if (!settings.quiet)
     std::fprintf(stderr, "\rsppm: %lld iterations, %llu photon paths, %.2f s\n", (long long)renderer.iterations(),
                  (unsigned long long)renderer.photon_paths(), render_seconds);

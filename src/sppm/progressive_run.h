@@ -23,8 +23,12 @@ struct ProgressiveRunSettings {
   bool quiet = false;
 };
 
-// Runs until a limit is reached; returns the render seconds (time spent in
-// iterations, not in checkpoint evaluation).
+// Runs until a limit is reached or, after at least one iteration, an
+// interrupt was caught (util/interrupt.h); returns the render seconds (time
+// spent in iterations, not in checkpoint evaluation). A time budget is also
+// passed down to the photon passes, which end early when it is spent.
+// The CSV and the checkpoint images are written whole or not at all
+// (util/atomic_file.h).
 double run_progressive(SppmRenderer& renderer, const ProgressiveRunSettings& settings);
 
 // Checkpoint iterations: 1, 2, 4, 8, ...

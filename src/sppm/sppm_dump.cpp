@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "image/exr_io.h"
+#include "util/atomic_file.h"
 #include "util/error.h"
 
 namespace ps {
@@ -11,16 +12,17 @@ namespace ps {
 namespace {
 
 void write_hit_points_csv(const EyePass& eye, int width, const std::string& path) {
-  FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) throw RunError(path + ": cannot write file");
-  std::fprintf(f, "pixel,x,y,px,py,pz,nx,ny,nz,beta_r,beta_g,beta_b,material\n");
+  AtomicFile f(path);
+  f.write("pixel,x,y,px,py,pz,nx,ny,nz,beta_r,beta_g,beta_b,material\n");
+  char row[512];
   for (const HitPoint& hp : eye.hit_points) {
     // %.9g round-trips a float exactly; %.17g a double.
-    std::fprintf(f, "%d,%d,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.17g,%.17g,%.17g,%u\n", hp.pixel, hp.pixel % width,
-                 hp.pixel / width, hp.p.x, hp.p.y, hp.p.z, hp.n.x, hp.n.y, hp.n.z, hp.beta.r, hp.beta.g, hp.beta.b,
-                 hp.material);
+    std::snprintf(row, sizeof row, "%d,%d,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.17g,%.17g,%.17g,%u\n", hp.pixel,
+                  hp.pixel % width, hp.pixel / width, hp.p.x, hp.p.y, hp.p.z, hp.n.x, hp.n.y, hp.n.z, hp.beta.r,
+                  hp.beta.g, hp.beta.b, hp.material);
+    f.write(row);
   }
-  if (std::fclose(f) != 0) throw RunError(path + ": cannot write file");
+  f.commit();
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "sppm/sppm_renderer.h"
 
+#include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "maps/scalar_importance_map.h"
@@ -22,7 +24,7 @@ SppmRenderer::SppmRenderer(const RenderContext& ctx, const SppmSettings& setting
                                                    settings.seed);
 }
 
-void SppmRenderer::run_iteration() {
+void SppmRenderer::run_iteration(const Deadline& deadline) {
   const int64_t i = ++iteration_;  // 1-based, as Eq. (13) counts
   SppmTimings& time = stats_.timings;
 
@@ -44,13 +46,14 @@ void SppmRenderer::run_iteration() {
                           (settings_.shooting == PhotonShooting::ours && i > settings_.preprocess_passes);
   if (chain_pass && settings_.shooting == PhotonShooting::ours && !maps_) build_maps();
   t.reset();
-  if (chain_pass)
+  if (chain_pass) {
     stats_.chain_passes.push_back(
-        shooter_->run_pass(i, settings_.photons_per_pass, eye_.hit_points, tree_, r_vis_, &sums_));
-  else
-    uniform_photon_pass(ctx_, settings_.seed, i, settings_.photons_per_pass, settings_.max_depth, eye_.hit_points,
-                        tree_, r_vis_, &sums_, &stats_.uniform);
-  N_paths_ += uint64_t(settings_.photons_per_pass);  // one recorded path per slot
+        shooter_->run_pass(i, settings_.photons_per_pass, eye_.hit_points, tree_, r_vis_, &sums_, deadline));
+    N_paths_ += stats_.chain_passes.back().steps;  // one recorded path per step run
+  } else {
+    N_paths_ += uint64_t(uniform_photon_pass(ctx_, settings_.seed, i, settings_.photons_per_pass, settings_.max_depth,
+                                             eye_.hit_points, tree_, r_vis_, &sums_, &stats_.uniform, deadline));
+  }
   time.photon += t.seconds();
   if (chain_pass) time.chain_photon += t.seconds();
 
@@ -70,16 +73,25 @@ void SppmRenderer::fix_initial_radius() {
       hi = max(hi, hp.p);
     }
     Vec3 extent = eye_.hit_points.empty() ? Vec3() : hi - lo;
-    R0_ = ps::initial_radius(extent, int64_t(pixels_.size()));
+    try {
+      R0_ = ps::initial_radius(extent, int64_t(pixels_.size()));
+    } catch (const InputError& e) {  // what the camera sees of the scene
+      throw InputError(ctx_.scene.path + ": " + e.what());
+    }
   }
   R_floor_ = radius_floor(R0_);
   for (SppmPixelStats& s : pixels_) s.R = R0_;
   // r_vis = R_0 unless overridden; never below R_0, the largest radius any
   // hit point will have (both radius rules only shrink).
   r_vis_ = Real(settings_.visibility_radius > 0 ? settings_.visibility_radius : R0_);
-  if (r_vis_ < Real(R0_))
-    throw InputError("--visibility-radius " + std::to_string(r_vis_) + " is below the initial radius R_0 = " +
-                     std::to_string(R0_) + "; Section 4.3 needs r_vis >= every gather radius");
+  if (r_vis_ < Real(R0_)) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "--visibility-radius %.9g is below the initial radius R_0 = %.9g m; Section 4.3 needs r_vis >= "
+                  "every gather radius",
+                  settings_.visibility_radius, R0_);
+    throw InputError(text);
+  }
 }
 
 void SppmRenderer::build_tree() {
@@ -102,7 +114,11 @@ void SppmRenderer::build_maps() {
   maps_ = std::make_unique<ImportanceMaps>(
       build_importance_maps(eye_.hit_points, ctx_.width, ctx_.height, R0_, pixels_, settings_.maps));
   if (maps_->scale_was_flat)
-    warnings_.push_back("no photon reached a visible point in the UPS passes (rho_mid = 0): scale map S = 1, M = V");
+    warnings_.push_back(settings_.preprocess_passes == 0
+                            ? "--preprocess-passes 0: no UPS pass ran, so there is no photon density (rho_mid = 0): "
+                              "scale map S = 1, M = V"
+                            : "no photon reached a visible point in the UPS passes (rho_mid = 0): scale map S = 1, "
+                              "M = V");
   shooter_->set_scalar_importance(floored_scalar_importance(maps_->scalar));
   stats_.timings.maps += t.seconds();
 }
@@ -115,7 +131,24 @@ void SppmRenderer::update_statistics(FluxSum sum) {
     photons_per_pixel_[p] += M;
     // Eq. (1), (13) or (2), (4).
     update_pixel_statistics(pixels_[p], M, phi, sum, settings_.radius_rule, iteration_, settings_.alpha, R_floor_);
+    check_finite(p, phi);
   }
+}
+
+// No render writes a non-finite pixel: the first stage that makes one ends
+// the run (exit 1), naming the pixel and the stage.
+void SppmRenderer::check_finite(size_t p, const Rgb& phi) const {
+  const SppmPixelStats& s = pixels_[p];
+  const char* stage = !emission_sum_[p].is_finite()                         ? "the eye pass (emission seen directly)"
+                      : !phi.is_finite()                                    ? "the photon pass (phi, Eq. (3)/(5))"
+                      : !(std::isfinite(s.R) && std::isfinite(s.N))          ? "the statistics update (N, R: Eq. (1), (2)/(13))"
+                      : !(s.tau_uniform.is_finite() && s.tau_chain.is_finite()) ? "the statistics update (tau, Eq. (4))"
+                                                                            : nullptr;
+  if (stage == nullptr) return;
+  const size_t w = size_t(ctx_.width);
+  throw RunError(ctx_.scene.path + ": pixel (" + std::to_string(p % w) + ", " + std::to_string(p / w) +
+                 ") became non-finite in " + stage + " of iteration " + std::to_string(iteration_) +
+                 "; nothing written");
 }
 
 Image SppmRenderer::image() const {

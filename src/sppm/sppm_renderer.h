@@ -27,6 +27,7 @@
 #include "sppm/photon_gather.h"
 #include "sppm/metropolis_shooter.h"
 #include "sppm/uniform_photon_pass.h"
+#include "util/deadline.h"
 #include "util/option_table.h"
 
 namespace ps {
@@ -73,8 +74,10 @@ class SppmRenderer {
  public:
   SppmRenderer(const RenderContext& ctx, const SppmSettings& settings);
 
-  // One whole iteration, phases 1-4; the first also fixes R_0.
-  void run_iteration();
+  // One whole iteration, phases 1-4; the first also fixes R_0. A photon
+  // pass still running when the deadline passes ends early, and N_paths
+  // counts only the paths it traced (README, "Time budget").
+  void run_iteration(const Deadline& deadline = Deadline());
 
   // The current estimate: emission seen directly (averaged over iterations)
   // plus pooled_flux / (pi R^2 N_paths) per pixel.
@@ -100,6 +103,7 @@ class SppmRenderer {
   void build_tree();
   void build_maps();
   void update_statistics(FluxSum sum);
+  void check_finite(size_t pixel, const Rgb& phi) const;
 
   const RenderContext& ctx_;
   SppmSettings settings_;

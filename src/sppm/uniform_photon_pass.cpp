@@ -39,18 +39,20 @@ void add_counters(const UniformPassCounters& c, JsonObject* out) {
       .add("photon_rays", c.rays);
 }
 
-void uniform_photon_pass(const RenderContext& ctx, uint64_t seed, int64_t iteration, int64_t photons, int max_depth,
-                         const std::vector<HitPoint>& hit_points, const HitPointKdTree& tree, Real r_vis,
-                         PhotonSums* sums, UniformPassCounters* counters) {
+int64_t uniform_photon_pass(const RenderContext& ctx, uint64_t seed, int64_t iteration, int64_t photons, int max_depth,
+                            const std::vector<HitPoint>& hit_points, const HitPointKdTree& tree, Real r_vis,
+                            PhotonSums* sums, UniformPassCounters* counters, const Deadline& deadline) {
   Rng rng(mix_seed(seed ^ kPhotonStreamTag, uint64_t(iteration)));
   std::vector<Real> u(size_t(photon_path_dimension(max_depth)));
   PhotonPath path;
-  for (int64_t k = 0; k < photons; ++k) {
+  int64_t k = 0;
+  for (; k < photons && !deadline.stops_before(k); ++k) {
     for (Real& v : u) v = rng.uniform();
     trace_photon_path(ctx, u.data(), max_depth, &path);
     size_t counted = record_photon_path(path, 1.0, hit_points, tree, ctx.scene, sums);  // 1/F = 1, Eq. (3)
     count_path(path, counted, k, hit_points, tree, r_vis, counters);
   }
+  return k;
 }
 
 }  // namespace ps

@@ -11,6 +11,7 @@
 #include "hitpoints/hit_point.h"
 #include "hitpoints/hit_point_kdtree.h"
 #include "sppm/photon_gather.h"
+#include "util/deadline.h"
 
 namespace ps {
 
@@ -37,9 +38,12 @@ void add_counters(const UniformPassCounters& counters, JsonObject* out);
 
 // One UPS pass of `photons` paths against this iteration's hit points and
 // their kd-tree (built with the current radii), into *sums. Deterministic
-// in (seed, iteration). r_vis is read by the counters only.
-void uniform_photon_pass(const RenderContext& ctx, uint64_t seed, int64_t iteration, int64_t photons, int max_depth,
-                         const std::vector<HitPoint>& hit_points, const HitPointKdTree& tree, Real r_vis,
-                         PhotonSums* sums, UniformPassCounters* counters);
+// in (seed, iteration). r_vis is read by the counters only. Once the
+// deadline has passed (util/deadline.h) the pass ends early; it returns the
+// paths it traced, the N of Eq. (3) for this pass (each path is a fresh
+// uniform sample, so the estimate stays unbiased).
+int64_t uniform_photon_pass(const RenderContext& ctx, uint64_t seed, int64_t iteration, int64_t photons, int max_depth,
+                            const std::vector<HitPoint>& hit_points, const HitPointKdTree& tree, Real r_vis,
+                            PhotonSums* sums, UniformPassCounters* counters, const Deadline& deadline = Deadline());
 
 }  // namespace ps

@@ -1,0 +1,53 @@
+// An output file that appears whole or not at all (notes/formats.md,
+// "Outputs"): the bytes go to a temporary file beside the target (same
+// directory, unique name), every write, the flush and the close are
+// checked, and only then is the temporary renamed onto the target. On any
+// failure the temporary is removed, the previous target is left as it was,
+// and RunError("<target>: cannot write: <reason>") is thrown (exit 1).
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <string>
+
+namespace ps {
+
+class AtomicFile {
+ public:
+  // Creates the temporary file; throws RunError when the directory does not
+  // take it (missing, not a directory, read-only, full).
+  explicit AtomicFile(const std::string& target);
+  // Removes the temporary file unless commit() succeeded.
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  void write(const void* data, size_t bytes);
+  void write(const std::string& text) { write(text.data(), text.size()); }
+  // Pushes buffered bytes into the temporary file (CSV rows as written).
+  void flush();
+  uint64_t tell();
+  void seek(uint64_t position);
+  // Flush, fsync, close, rename onto the target. The first failure of any
+  // earlier call is reported here too (a library that swallows write errors
+  // still cannot make a broken file appear).
+  void commit();
+
+  const std::string& target() const { return target_; }
+  // Set once a call failed; later calls throw again.
+  bool failed() const { return !failure_.empty(); }
+
+ private:
+  [[noreturn]] void fail(const std::string& reason);
+  void require_open();
+  void discard();
+
+  std::string target_, temporary_, failure_;
+  FILE* file_ = nullptr;
+  bool committed_ = false;
+};
+
+// The whole file in one call.
+void write_file_atomically(const std::string& target, const std::string& bytes);
+
+}  // namespace ps

@@ -1,0 +1,107 @@
+// What render says when a run cannot go on (README, "Exit status"): one
+// line, naming the option or file at fault and the value as given, found
+// as early as it can be; and no render ever writes a non-finite pixel.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include "cli_runner.h"
+#include "image/exr_io.h"
+#include "image/image.h"
+
+namespace ps {
+namespace {
+
+using testing::CliResult;
+using testing::read_file_bytes;
+using testing::run_cli;
+using testing::scratch_dir;
+using testing::source_path;
+
+int count_lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+const std::string kSppm16 = " --width 16 --height 16 --quiet";
+
+TEST(RenderMessages, ATooSmallVisibilityRadiusIsNamedAsGivenAndNotBlamedOnTheScene) {
+  const std::string dir = scratch_dir("msg-rvis");
+  const std::string scene = source_path("scenes/cornell.gltf");
+  CliResult r = run_cli("render " + scene + " --method ups --iterations 1 --photons 100 --visibility-radius 1e-30" + kSppm16 +
+                        " --out " + dir + "/o.exr");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_EQ(count_lines(r.output), 1) << r.output;
+  EXPECT_EQ(r.output.rfind("photonshoot render: --visibility-radius 1e-30 is below the initial radius R_0 = ", 0), 0u)
+      << r.output;
+  EXPECT_EQ(r.output.find(scene), std::string::npos) << r.output;
+}
+
+// Found when the reference is read, before any iteration: the photon count
+// would make a first iteration last for hours.
+TEST(RenderMessages, ANonFiniteReferenceIsRefusedBeforeTheRenderAndNamed) {
+  const std::string dir = scratch_dir("msg-reference");
+  const std::string scene = source_path("scenes/cornell.gltf");
+  Image reference(16, 16);
+  reference.pixel(3, 5)[1] = std::numeric_limits<float>::quiet_NaN();
+  write_exr(dir + "/ref.exr", reference);
+  CliResult r = run_cli("render " + scene + " --method ups --iterations 1 --photons 4294967296" + kSppm16 + " --reference " +
+                        dir + "/ref.exr --out " + dir + "/o.exr");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_EQ(count_lines(r.output), 1) << r.output;
+  EXPECT_EQ(r.output.rfind("photonshoot render: " + dir + "/ref.exr: --reference pixel (3, 5) is (0, nan, 0)", 0), 0u)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/o.iter0001.exr"));
+}
+
+TEST(RenderMessages, NoPreprocessPassesIsNotReportedAsUpsPassesThatFoundNothing) {
+  const std::string dir = scratch_dir("msg-preprocess");
+  const std::string scene = source_path("scenes/cornell.gltf");
+  CliResult r = run_cli("render " + scene + " --method ours --preprocess-passes 0 --iterations 1 --photons 200" + kSppm16 +
+                        " --out " + dir + "/o.exr");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.find("in the UPS passes"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("warning: --preprocess-passes 0: no UPS pass ran"), std::string::npos) << r.output;
+}
+
+TEST(NonFinitePixels, TheFirstIsNamedRowMajor) {
+  Image image(4, 3);
+  EXPECT_EQ(first_non_finite_pixel(image), "");
+  image.pixel(2, 1)[2] = std::numeric_limits<float>::infinity();
+  image.pixel(1, 2)[0] = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(first_non_finite_pixel(image), "pixel (2, 1) is (0, 0, inf)");
+}
+
+// A lamp at the largest float radiance that also reflects light: the
+// pixel that sees it overflows float. The run exits 1 naming the pixel
+// and the stage, and writes no image.
+TEST(NonFinitePixels, ARenderThatOverflowsWritesNothingAndNamesPixelAndStage) {
+  const std::string dir = scratch_dir("msg-overflow");
+  std::string gltf = read_file_bytes(source_path("scenes/cornell.gltf"));
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const size_t at = gltf.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    gltf.replace(at, from.size(), to);
+  };
+  replace("\"emissiveStrength\": 4.25", "\"emissiveStrength\": 3.4028e38");
+  replace("\"emissiveFactor\": [\n        1.0,\n        0.7058823529411765,\n        0.23529411764705882\n      ]",
+          "\"emissiveFactor\": [1, 1, 1]");
+  replace("\"name\": \"lamp\",\n      \"pbrMetallicRoughness\": {\n        \"baseColorFactor\": [\n          0.0,\n          0.0,\n          0.0,",
+          "\"name\": \"lamp\",\n      \"pbrMetallicRoughness\": {\n        \"baseColorFactor\": [\n          0.8,\n          0.8,\n          0.8,");
+  std::ofstream(dir + "/hot.gltf") << gltf;
+  CliResult r = run_cli("render " + dir + "/hot.gltf --method ups --iterations 2 --photons 2000" + kSppm16 + " --out " + dir +
+                        "/o.exr");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_EQ(count_lines(r.output), 1) << r.output;
+  EXPECT_NE(r.output.find("hot.gltf: pixel ("), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("inf"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("after the SPPM radiance estimate"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/o.exr"));
+}
+
+}  // namespace
+}  // namespace ps

@@ -1,0 +1,142 @@
+// How a progressive render stops early (README, "Interrupts" and "Time
+// budget"): SIGINT or SIGTERM, sent to a real child process, ends the run
+// after its current iteration with its outputs written and marked, exit
+// 128 + signal; a time budget reaches into the photon pass, which ends
+// early and counts only the paths it traced. Nothing here measures time:
+// the tests assert what was written, never how fast.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <thread>
+
+#include "cli_runner.h"
+#include "image/exr_io.h"
+
+namespace ps {
+namespace {
+
+using testing::CliResult;
+using testing::read_file_bytes;
+using testing::run_cli;
+using testing::scratch_dir;
+using testing::source_path;
+
+int count_lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+std::string metadata(const Image& image, const std::string& key) {
+  for (const auto& [k, v] : image.metadata)
+    if (k == key) return v;
+  return "";
+}
+
+// The program started with `args`, its output into `log`.
+pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, 1);
+    dup2(fd, 2);
+    std::vector<char*> argv;
+    std::string binary = PHOTONSHOOT_BINARY;
+    argv.push_back(binary.data());
+    std::vector<std::string> copy = args;
+    for (std::string& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(binary.c_str(), argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// Sends `signal` once `ready` exists (the run is past its first
+// iteration), then returns the exit status (-1: killed by a signal).
+int signal_when_ready(pid_t pid, const std::string& ready, int signal) {
+  // A guard against a run that never gets there, not a timing assertion.
+  for (int i = 0; i < 6000 && !std::filesystem::exists(ready); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  kill(pid, signal);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+void expect_interrupted_run(int signal, const char* name, int expected_status) {
+  const std::string dir = scratch_dir(std::string("interrupt-") + name);
+  const std::string scene = source_path("scenes/cornell.gltf");
+  ASSERT_EQ(run_cli("render " + scene + " --method pt --spp 1 --width 16 --height 16 --quiet --out " + dir + "/ref.exr").status, 0);
+  // A previous run's convergence CSV, which the interrupted run must replace whole.
+  ASSERT_EQ(run_cli("render " + scene + " --method ups --iterations 2 --photons 100 --width 16 --height 16 --quiet --reference " +
+                    dir + "/ref.exr --out " + dir + "/o.exr").status, 0);
+  std::filesystem::remove(dir + "/o.iter0002.exr");
+  const pid_t pid = spawn({"render", scene, "--method", "ups", "--iterations", "1000000000", "--photons", "2000", "--width",
+                           "16", "--height", "16", "--quiet", "--reference", dir + "/ref.exr", "--stats", dir + "/s.json",
+                           "--out", dir + "/o.exr"},
+                          dir + "/log.txt");
+  const int status = signal_when_ready(pid, dir + "/o.iter0002.exr", signal);
+  const std::string log = read_file_bytes(dir + "/log.txt");
+  EXPECT_EQ(status, expected_status) << log;
+  EXPECT_EQ(count_lines(log), 2) << log;  // "wrote ..." and the interrupt's line
+  EXPECT_NE(log.find(std::string("interrupted by ") + name), std::string::npos) << log;
+
+  const Image image = read_exr(dir + "/o.exr");
+  EXPECT_EQ(metadata(image, "interrupted"), name);
+  const long long iterations = std::stoll(metadata(image, "iterations_run"));
+  EXPECT_GE(iterations, 2);
+  EXPECT_NE(read_file_bytes(dir + "/s.json").find(std::string("\"interrupted\": \"") + name + "\""), std::string::npos);
+
+  // The CSV holds every checkpoint up to the iterations run and ends with the last one.
+  const std::string csv = read_file_bytes(dir + "/o.convergence.csv");
+  EXPECT_EQ(csv.rfind("iteration,photon_paths,", 0), 0u) << csv;
+  EXPECT_NE(csv.find("\n2,4000,"), std::string::npos) << csv;
+  const std::string last = csv.substr(csv.rfind('\n', csv.size() - 2) + 1);
+  EXPECT_EQ(last.substr(0, last.find(',')), std::to_string(iterations)) << csv;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+}
+
+TEST(Interrupts, SigintEndsTheRunAfterItsIterationWithMarkedOutputs) { expect_interrupted_run(SIGINT, "SIGINT", 130); }
+
+TEST(Interrupts, SigtermEndsTheRunAfterItsIterationWithMarkedOutputs) { expect_interrupted_run(SIGTERM, "SIGTERM", 143); }
+
+std::string stats_value(const std::string& stats, const std::string& key) {
+  const size_t at = stats.find("\"" + key + "\": ");
+  if (at == std::string::npos) return "";
+  const size_t from = at + key.size() + 4;
+  return stats.substr(from, stats.find_first_of(",\n", from) - from);
+}
+
+// 2^32 photons per pass would take hours: the first pass must end at the
+// budget, with N_paths the paths it traced.
+TEST(TimeBudget, ThePhotonPassEndsAtTheBudgetAndCountsOnlyItsPaths) {
+  const std::string dir = scratch_dir("time-budget");
+  const std::string scene = source_path("scenes/cornell.gltf");
+  const double photons = 4294967296.0;
+  for (const char* method : {"ups", "rapt"}) {
+    const std::string stats = dir + "/" + method + ".json";
+    CliResult r = run_cli("render " + scene + " --method " + method + " --seconds 1 --iterations 0 --photons 4294967296" +
+                          " --width 16 --height 16 --quiet --stats " + stats + " --out " + dir + "/" + method + ".exr");
+    ASSERT_EQ(r.status, 0) << method << "\n" << r.output;
+    const std::string s = read_file_bytes(stats);
+    const double paths = std::stod(stats_value(s, "photon_paths"));
+    EXPECT_GT(paths, 0) << method;
+    EXPECT_LT(paths, photons) << method;
+    // N_paths is exactly the paths traced: the pass's own count.
+    const std::string traced = stats_value(s, std::string(method) == "ups" ? "uniform_pass_paths" : "chain_paths");
+    EXPECT_EQ(stats_value(s, "photon_paths"), traced) << method << "\n" << s;
+    const Image image = read_exr(dir + "/" + method + ".exr");
+    EXPECT_EQ(metadata(image, "photon_paths"), stats_value(s, "photon_paths"));
+  }
+}
+
+}  // namespace
+}  // namespace ps
