@@ -40,6 +40,13 @@ inline std::string read_file_bytes(const std::string& path) {
   return s.str();
 }
 
+// Lines of a program's output (each error is one).
+inline int count_output_lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
 // A fresh directory under the build tree for one test's files.
 inline std::string scratch_dir(const std::string& name) {
   std::filesystem::path p = std::filesystem::temp_directory_path() / ("photonshoot-test-" + name);

@@ -26,16 +26,11 @@ namespace ps {
 namespace {
 
 using testing::CliResult;
+using testing::count_output_lines;
 using testing::read_file_bytes;
 using testing::run_cli;
 using testing::scratch_dir;
 using testing::source_path;
-
-int count_lines(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
 
 void write_bytes(const std::string& path, const std::string& bytes) {
   std::ofstream out(path, std::ios::binary);
@@ -144,7 +139,7 @@ TEST(AtomicOutputs, ARenderOnAFullDiskKeepsThePreviousExr) {
   const std::string before = read_file_bytes(dir + "/a.exr");
   CliResult r = testing::run_cli_in_shell("ulimit -f 1;", "render " + scene + kRender16 + " --seed 7 --out " + dir + "/a.exr");
   EXPECT_EQ(r.status, 1) << r.output;
-  EXPECT_EQ(count_lines(r.output), 1) << r.output;
+  EXPECT_EQ(count_output_lines(r.output), 1) << r.output;
   EXPECT_NE(r.output.find(dir + "/a.exr: cannot write"), std::string::npos) << r.output;
   EXPECT_EQ(read_file_bytes(dir + "/a.exr"), before);
   EXPECT_TRUE(read_exr(dir + "/a.exr").width == 16);
@@ -219,7 +214,7 @@ TEST(OutputChecks, AnOutputThatIsAnInputOrAnotherOutputIsRefusedBeforeTheWork) {
   for (const Case& c : cases) {
     CliResult r = run_cli(c.args);
     EXPECT_EQ(r.status, 2) << c.args << "\n" << r.output;
-    EXPECT_EQ(count_lines(r.output), 1) << c.args << "\n" << r.output;
+    EXPECT_EQ(count_output_lines(r.output), 1) << c.args << "\n" << r.output;
     EXPECT_NE(r.output.find(c.named), std::string::npos) << c.args << "\n" << r.output;
   }
   EXPECT_EQ(read_file_bytes(scene), scene_bytes);
@@ -238,7 +233,7 @@ TEST(OutputChecks, AFailingDumpKeepsTheImageAndNamesTheOption) {
   CliResult r = run_cli("render " + scene + " --method ups --iterations 2 --photons 500 --width 16 --height 16 --quiet --out " +
                         dir + "/o.exr --dump " + dir + "/dump");
   EXPECT_EQ(r.status, 1) << r.output;
-  EXPECT_EQ(count_lines(r.output), 1) << r.output;
+  EXPECT_EQ(count_output_lines(r.output), 1) << r.output;
   EXPECT_EQ(r.output.rfind("photonshoot render: --dump " + dir + "/dump: ", 0), 0u) << r.output;
   EXPECT_NE(r.output.find("radius.exr"), std::string::npos) << r.output;
   EXPECT_EQ(read_exr(dir + "/o.exr").width, 16);

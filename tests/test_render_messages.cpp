@@ -16,16 +16,11 @@ namespace ps {
 namespace {
 
 using testing::CliResult;
+using testing::count_output_lines;
 using testing::read_file_bytes;
 using testing::run_cli;
 using testing::scratch_dir;
 using testing::source_path;
-
-int count_lines(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
 
 const std::string kSppm16 = " --width 16 --height 16 --quiet";
 
@@ -35,7 +30,7 @@ TEST(RenderMessages, ATooSmallVisibilityRadiusIsNamedAsGivenAndNotBlamedOnTheSce
   CliResult r = run_cli("render " + scene + " --method ups --iterations 1 --photons 100 --visibility-radius 1e-30" + kSppm16 +
                         " --out " + dir + "/o.exr");
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_EQ(count_lines(r.output), 1) << r.output;
+  EXPECT_EQ(count_output_lines(r.output), 1) << r.output;
   EXPECT_EQ(r.output.rfind("photonshoot render: --visibility-radius 1e-30 is below the initial radius R_0 = ", 0), 0u)
       << r.output;
   EXPECT_EQ(r.output.find(scene), std::string::npos) << r.output;
@@ -52,7 +47,7 @@ TEST(RenderMessages, ANonFiniteReferenceIsRefusedBeforeTheRenderAndNamed) {
   CliResult r = run_cli("render " + scene + " --method ups --iterations 1 --photons 4294967296" + kSppm16 + " --reference " +
                         dir + "/ref.exr --out " + dir + "/o.exr");
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_EQ(count_lines(r.output), 1) << r.output;
+  EXPECT_EQ(count_output_lines(r.output), 1) << r.output;
   EXPECT_EQ(r.output.rfind("photonshoot render: " + dir + "/ref.exr: --reference pixel (3, 5) is (0, nan, 0)", 0), 0u)
       << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir + "/o.iter0001.exr"));
@@ -96,7 +91,7 @@ TEST(NonFinitePixels, ARenderThatOverflowsWritesNothingAndNamesPixelAndStage) {
   CliResult r = run_cli("render " + dir + "/hot.gltf --method ups --iterations 2 --photons 2000" + kSppm16 + " --out " + dir +
                         "/o.exr");
   EXPECT_EQ(r.status, 1) << r.output;
-  EXPECT_EQ(count_lines(r.output), 1) << r.output;
+  EXPECT_EQ(count_output_lines(r.output), 1) << r.output;
   EXPECT_NE(r.output.find("hot.gltf: pixel ("), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("inf"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("after the SPPM radiance estimate"), std::string::npos) << r.output;

@@ -22,16 +22,11 @@ namespace ps {
 namespace {
 
 using testing::CliResult;
+using testing::count_output_lines;
 using testing::read_file_bytes;
 using testing::run_cli;
 using testing::scratch_dir;
 using testing::source_path;
-
-int count_lines(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
 
 std::string metadata(const Image& image, const std::string& key) {
   for (const auto& [k, v] : image.metadata)
@@ -85,7 +80,7 @@ void expect_interrupted_run(int signal, const char* name, int expected_status) {
   const int status = signal_when_ready(pid, dir + "/o.iter0002.exr", signal);
   const std::string log = read_file_bytes(dir + "/log.txt");
   EXPECT_EQ(status, expected_status) << log;
-  EXPECT_EQ(count_lines(log), 2) << log;  // "wrote ..." and the interrupt's line
+  EXPECT_EQ(count_output_lines(log), 2) << log;  // "wrote ..." and the interrupt's line
   EXPECT_NE(log.find(std::string("interrupted by ") + name), std::string::npos) << log;
 
   const Image image = read_exr(dir + "/o.exr");
