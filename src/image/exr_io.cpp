@@ -94,7 +94,7 @@ void write_exr(const std::string& path, const Image& image) {
       frame_buffer.insert(kChannelNames[c],
                           Imf::Slice(Imf::FLOAT, base + c * sizeof(float), x_stride, y_stride));
 
-    AtomicFile target(path);
+    AtomicFile target(path, "EXR");
     {
       AtomicExrStream stream(target);
       Imf::OutputFile file(stream, header, kExrThreads);

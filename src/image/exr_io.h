@@ -18,8 +18,7 @@ inline constexpr const char* kExrMetadataPrefix = "photonshoot/";
 // twice gives byte-identical files. The file appears whole or not at all
 // (util/atomic_file.h): a failed write leaves the previous file as it was.
 // Throws RunError("<path>: cannot write EXR: <reason>") for an image it
-// cannot encode, RunError("<path>: cannot write: <reason>") when the file
-// system refuses the bytes.
+// cannot encode or bytes the file system refuses.
 void write_exr(const std::string& path, const Image& image);
 
 // Reads channels R, G, B of any pixel type as float, and the "photonshoot/*"

@@ -45,7 +45,7 @@ void write_png_preview(const std::string& path, const Image& image, double expos
 
   // stb's own file writer does not check fwrite: it hands us the bytes, we
   // write them through the AtomicFile, which checks every write.
-  AtomicFile file(path);
+  AtomicFile file(path, "PNG preview");
   auto write_bytes = [](void* context, void* data, int size) {
     AtomicFile& out = *static_cast<AtomicFile*>(context);
     if (!out.failed()) {

@@ -20,8 +20,7 @@ uint8_t preview_byte(float linear, double exposure_stops);
 
 // Writes the image as an RGB PNG through preview_byte, whole or not at all
 // (util/atomic_file.h). Throws RunError("<path>: cannot write PNG preview:
-// <reason>") for an image it cannot encode, RunError("<path>: cannot write:
-// <reason>") when the file system refuses the bytes.
+// <reason>") for an image it cannot encode or bytes the file system refuses.
 void write_png_preview(const std::string& path, const Image& image, double exposure_stops);
 
 // The name ends in ".exr", in any letter case.

@@ -25,7 +25,7 @@ mode_t created_file_mode() {
 
 }  // namespace
 
-AtomicFile::AtomicFile(const std::string& target) : target_(target) {
+AtomicFile::AtomicFile(const std::string& target, const std::string& kind) : target_(target), kind_(kind) {
   const std::filesystem::path path(target);
   if (path.filename().empty()) fail("the name is a directory");
   const std::filesystem::path dir = path.parent_path();
@@ -58,7 +58,7 @@ void AtomicFile::discard() {
 void AtomicFile::fail(const std::string& reason) {
   if (failure_.empty()) failure_ = reason;
   discard();
-  throw RunError(target_ + ": cannot write: " + failure_);
+  throw RunError(target_ + ": cannot write" + (kind_.empty() ? "" : " " + kind_) + ": " + failure_);
 }
 
 void AtomicFile::require_open() {
@@ -97,8 +97,8 @@ void AtomicFile::commit() {
   committed_ = true;
 }
 
-void write_file_atomically(const std::string& target, const std::string& bytes) {
-  AtomicFile file(target);
+void write_file_atomically(const std::string& target, const std::string& bytes, const std::string& kind) {
+  AtomicFile file(target, kind);
   file.write(bytes);
   file.commit();
 }

@@ -3,7 +3,8 @@
 // directory, unique name), every write, the flush and the close are
 // checked, and only then is the temporary renamed onto the target. On any
 // failure the temporary is removed, the previous target is left as it was,
-// and RunError("<target>: cannot write: <reason>") is thrown (exit 1).
+// and RunError("<target>: cannot write: <reason>") is thrown (exit 1), or
+// "<target>: cannot write <kind>: <reason>" for a file given a kind ("EXR").
 #pragma once
 
 #include <cstdint>
@@ -16,7 +17,7 @@ class AtomicFile {
  public:
   // Creates the temporary file; throws RunError when the directory does not
   // take it (missing, not a directory, read-only, full).
-  explicit AtomicFile(const std::string& target);
+  explicit AtomicFile(const std::string& target, const std::string& kind = "");
   // Removes the temporary file unless commit() succeeded.
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
@@ -42,12 +43,12 @@ class AtomicFile {
   void require_open();
   void discard();
 
-  std::string target_, temporary_, failure_;
+  std::string target_, kind_, temporary_, failure_;
   FILE* file_ = nullptr;
   bool committed_ = false;
 };
 
 // The whole file in one call.
-void write_file_atomically(const std::string& target, const std::string& bytes);
+void write_file_atomically(const std::string& target, const std::string& bytes, const std::string& kind = "");
 
 }  // namespace ps
