@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "util/atomic_file.h"
 #include "util/error.h"
 #include "util/input_file.h"
 
@@ -46,12 +47,11 @@ void store_f32(float f, unsigned char* b) {
   store_u32(u, b);
 }
 
+// Whole or not at all (util/atomic_file.h).
 void write_file(const std::string& path, const std::vector<unsigned char>& bytes) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw RunError(path + ": cannot open file for writing");
-  out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-  out.close();
-  if (!out) throw RunError(path + ": write failed");
+  AtomicFile out(path);
+  out.write(bytes.data(), bytes.size());
+  out.commit();
 }
 
 void check_size(const std::string& path, size_t size, size_t record, const char* what) {
