@@ -5,8 +5,10 @@
 #   bash tests/pixel_hashes.sh [BUILD_DIR] > before.txt
 # The set: every method on every scene at 32x24 with a fixed seed (the
 # Metropolis methods in both exchanges, ours in both normalizations, with
-# enough iterations that the frozen f of Eq. (11) freezes), the
-# PPM radius rule once, trace-rays' hits, and one --dump of ours (hit points,
+# enough iterations that the frozen f of Eq. (11) freezes, RAPT with its
+# running share and, in lines of their own, with its per-pass share), the
+# PPM radius rule once, --paper once per chain method (the same pixels as
+# the lines that spell out its choices), trace-rays' hits, and one --dump of ours (hit points,
 # statistics and every map). Headers are not hashed (render_seconds differs
 # run to run; tests/tools/pixel_hash.cpp). Every variant option is spelled
 # out, so a change of default does not change what a line means.
@@ -39,7 +41,8 @@ for scene in door darkroom cornell; do
   run "${scene}_eyelight" "$scene" --method eyelight
   run "${scene}_ups" "$scene" --method ups "${seeded[@]}" "${sppm[@]}"
   for exchange in paper mh; do
-    run "${scene}_rapt_$exchange" "$scene" --method rapt "${seeded[@]}" "${sppm[@]}" "${chain[@]}" --exchange "$exchange"
+    run "${scene}_rapt_$exchange" "$scene" --method rapt "${seeded[@]}" "${sppm[@]}" "${chain[@]}" --exchange "$exchange" \
+      --rapt-share running
     for normalization in frozen running; do
       run "${scene}_ours_${exchange}_$normalization" "$scene" --method ours "${seeded[@]}" "${sppm[@]}" "${chain[@]}" \
         "${ours[@]}" --exchange "$exchange" --normalization "$normalization"
@@ -47,6 +50,14 @@ for scene in door darkroom cornell; do
   done
 done
 run cornell_ups_ppm cornell --method ups "${seeded[@]}" "${sppm[@]}" --radius-rule ppm
+for scene in door darkroom cornell; do
+  for exchange in paper mh; do
+    run "${scene}_rapt_pass_$exchange" "$scene" --method rapt "${seeded[@]}" "${sppm[@]}" "${chain[@]}" \
+      --exchange "$exchange" --rapt-share pass
+  done
+done
+run cornell_rapt_paper_flag cornell --method rapt "${seeded[@]}" "${sppm[@]}" "${chain[@]}" --paper
+run cornell_ours_paper_flag cornell --method ours "${seeded[@]}" "${sppm[@]}" "${chain[@]}" "${ours[@]}" --paper
 
 # trace-rays: 2000 rays from inside the Cornell box, fixed by a linear
 # congruential sequence (perl, part of every Debian system).

@@ -132,7 +132,7 @@ std::set<std::string> stats_parameters(const std::string& json) {
 TEST(Options, HeaderAndStatsRecordExactlyTheOptionsTheMethodReads) {
   const std::string dir = scratch_dir("options-header");
   const std::set<std::string> all = {"method", "spp", "iterations", "seconds", "photons", "alpha", "radius",
-                                     "radius-rule", "reference", "dump", "exchange", "normalization", "initial-state",
+                                     "radius-rule", "reference", "dump", "exchange", "normalization", "rapt-share", "paper", "initial-state",
                                      "preprocess-passes", "visibility-radius", "delta", "k", "rho-mid", "median-window",
                                      "width", "height", "seed", "max-depth", "camera", "out", "exposure", "stats", "quiet"};
   const std::set<std::string> every = {"method", "width", "height", "camera", "out", "exposure", "stats"};
@@ -142,8 +142,9 @@ TEST(Options, HeaderAndStatsRecordExactlyTheOptionsTheMethodReads) {
   pt.insert("spp");
   ups.insert({"iterations", "seconds", "photons", "alpha", "radius", "radius-rule", "reference", "dump", "visibility-radius"});
   std::set<std::string> rapt = ups;
-  rapt.insert({"exchange", "initial-state"});
+  rapt.insert({"exchange", "initial-state", "paper"});
   std::set<std::string> ours = rapt;
+  rapt.insert("rapt-share");
   ours.insert({"normalization", "preprocess-passes", "delta", "k", "rho-mid", "median-window"});
   struct Case {
     std::string method, args;
@@ -191,7 +192,9 @@ TEST(Options, HelpPrintsEachOptionsDefaultRangeOrChoicesAndMethods) {
       {"--alpha", {"[0.7]", "in [1e-06, 1]", "read by ups rapt ours\n"}},
       {"--max-depth", {"[16]", "in [0, 1024] for pt", "in [1, 1024] for ups rapt ours", "read by pt ups rapt ours\n"}},
       {"--rho-mid", {"[mean]", "one of mean, median, midrange", "read by ours\n"}},
-      {"--exchange", {"[paper]", "one of paper, mh", "read by rapt ours\n"}},
+      {"--exchange", {"[mh]", "one of paper, mh", "read by rapt ours\n"}},
+      {"--rapt-share", {"[pass]", "one of pass, running", "read by rapt\n"}},
+      {"--paper", {"a flag", "read by rapt ours\n"}},
       {"--median-window", {"[3]", "odd", "in [1, 99]", "read by ours\n"}},
       {"--method", {"[pt]", "one of pt, ups, rapt, ours, eyelight", "read by every method\n"}},
       {"--seed", {"[1]", "read by pt ups rapt ours\n"}},
@@ -264,9 +267,20 @@ TEST(OptionTable, RowsHoldThePapersValues) {
   EXPECT_EQ(option::k.number, 4);
   EXPECT_EQ(option::preprocess_passes.number, 10);
   EXPECT_EQ(option::initial_state.number, 1);
-  EXPECT_STREQ(option::exchange.choices[size_t(option::exchange.number)], "paper");
-  EXPECT_STREQ(option::normalization.choices[size_t(option::normalization.number)], "frozen");
   EXPECT_STREQ(option::radius_rule.choices[size_t(option::radius_rule.number)], "kz");
+  // Where the published choice is biased, the default is the consistent
+  // one and --paper sets the published one (notes/metropolis.md).
+  EXPECT_STREQ(option::exchange.choices[size_t(option::exchange.number)], "mh");
+  EXPECT_STREQ(option::normalization.choices[size_t(option::normalization.number)], "running");
+  EXPECT_STREQ(option::rapt_share.choices[size_t(option::rapt_share.number)], "pass");
+  const std::map<std::string, std::pair<std::string, MethodSet>> paper = {
+      {"--exchange", {"paper", kChainMethods}}, {"--normalization", {"frozen", kOurs}}, {"--rapt-share", {"running", kRapt}}};
+  ASSERT_EQ(kPaperChoices.size(), paper.size());
+  for (const VariantChoice& c : kPaperChoices) {
+    ASSERT_EQ(paper.count(c.option->name), 1u) << c.option->name;
+    EXPECT_EQ(c.value, paper.at(c.option->name).first) << c.option->name;
+    EXPECT_EQ(c.methods, paper.at(c.option->name).second) << c.option->name;
+  }
 }
 
 // Each settings struct's default is its row's: a struct that wrote its own
@@ -284,6 +298,7 @@ TEST(OptionTable, SettingsStructsTakeTheirDefaultsFromTheRows) {
   const MetropolisSettings& chain = sppm.metropolis;
   EXPECT_EQ(double(int(chain.exchange)), option::exchange.number);
   EXPECT_EQ(double(int(chain.normalization)), option::normalization.number);
+  EXPECT_EQ(double(int(chain.rapt_share)), option::rapt_share.number);
   EXPECT_EQ(double(chain.initial_candidates), option::initial_state.number);
   const ImportanceMapSettings& maps = sppm.maps;
   EXPECT_EQ(double(maps.median_window), option::median_window.number);
@@ -315,6 +330,9 @@ TEST(OptionTable, ChoicesAreInTheOrderOfTheirEnums) {
                                                                         {"running", NormalizationMode::running}};
   for (const auto& [name, mode] : modes)
     EXPECT_EQ(render_args({"--method", "ours", "--normalization", name}).choice<NormalizationMode>(option::normalization), mode);
+  EXPECT_EQ(render_args({"--method", "rapt", "--rapt-share", "pass"}).choice<RaptShare>(option::rapt_share), RaptShare::pass);
+  EXPECT_EQ(render_args({"--method", "rapt", "--rapt-share", "running"}).choice<RaptShare>(option::rapt_share),
+            RaptShare::running);
   const std::vector<std::pair<std::string, RhoMid>> readings = {
       {"mean", RhoMid::mean}, {"median", RhoMid::median}, {"midrange", RhoMid::mid_range}};
   for (const auto& [name, reading] : readings)
@@ -352,6 +370,72 @@ TEST(OptionTable, ArgsHoldTheOptionsTheMethodReadsAndTrackWhichWereRead) {
   EXPECT_THROW(render_args({"--max-depth", "1025"}), InputError);
   EXPECT_THROW(render_args({"--seed", "4611686018427387905"}), InputError);  // 2^62 + 1
   EXPECT_EQ(render_args({"--seed", "4611686018427387904"}).integer(option::seed), 4611686018427387904LL);
+}
+
+// --paper sets every published choice the method reads, beside an
+// explicit option that agrees; one that contradicts it is refused.
+TEST(OptionTable, PaperSetsThePublishedChoicesAndRefusesAContradiction) {
+  const Args ours = render_args({"--method", "ours", "--paper"});
+  EXPECT_EQ(ours.values.at("--exchange"), "paper");
+  EXPECT_EQ(ours.values.at("--normalization"), "frozen");
+  EXPECT_EQ(ours.values.count("--rapt-share"), 0u);
+  const Args rapt = render_args({"--method", "rapt", "--paper", "--exchange", "paper"});
+  EXPECT_EQ(rapt.values.at("--exchange"), "paper");
+  EXPECT_EQ(rapt.values.at("--rapt-share"), "running");
+  const Args defaults = render_args({"--method", "rapt"});
+  EXPECT_EQ(defaults.values.at("--exchange"), "mh");
+  EXPECT_EQ(defaults.values.at("--rapt-share"), "pass");
+  EXPECT_EQ(defaults.values.at("--paper"), "");
+  for (const std::vector<std::string>& words :
+       {std::vector<std::string>{"--method", "ours", "--paper", "--exchange", "mh"},
+        std::vector<std::string>{"--method", "ours", "--normalization", "running", "--paper"},
+        std::vector<std::string>{"--method", "rapt", "--paper", "--rapt-share", "pass"}}) {
+    try {
+      render_args(words);
+      ADD_FAILURE() << "accepted " << words[1] << " " << words[2] << " " << words[3];
+    } catch (const InputError& e) {
+      EXPECT_TRUE(contains(e.what(), "--paper sets ")) << e.what();
+      EXPECT_TRUE(contains(e.what(), "contradicts it")) << e.what();
+    }
+  }
+  EXPECT_THROW(render_args({"--method", "ups", "--paper"}), InputError);
+}
+
+// The variant that ran, in the header and the --stats file; a note on
+// stderr, kept by --quiet, when a choice known to be biased runs, and none
+// for the defaults.
+TEST(Options, HeaderAndStatsRecordTheVariantAndABiasedOneIsNoted) {
+  const std::string dir = scratch_dir("options-variant");
+  struct Case {
+    std::string args, variant;
+    std::vector<std::string> noted;  // the biased choices the note names
+  };
+  const std::vector<Case> cases = {
+      {"--method rapt", "consistent", {}},
+      {"--method rapt --paper", "paper", {"--rapt-share running"}},
+      {"--method rapt --exchange paper", "custom", {}},
+      {"--method ours --preprocess-passes 1", "consistent", {}},
+      {"--method ours --preprocess-passes 1 --paper", "paper", {"--exchange paper", "--normalization frozen"}},
+      {"--method ours --preprocess-passes 1 --exchange paper --normalization frozen", "paper",
+       {"--exchange paper", "--normalization frozen"}},
+      {"--method ours --preprocess-passes 1 --normalization frozen", "custom", {"--normalization frozen"}},
+      {"--method ups", "", {}},
+  };
+  for (const Case& c : cases) {
+    const std::string out = dir + "/x.exr", stats = dir + "/x.json";
+    CliResult r = run_cli(render_base(out) + " " + c.args + " --iterations 2 --photons 300 --quiet --stats " + stats);
+    ASSERT_EQ(r.status, 0) << c.args << "\n" << r.output;
+    std::string header;
+    for (const auto& [key, value] : read_exr(out).metadata)
+      if (key == "variant") header = value;
+    EXPECT_EQ(header, c.variant) << c.args;
+    const std::string json = read_file_bytes(stats);
+    EXPECT_EQ(contains(json, "\"variant\": \"" + c.variant + "\""), !c.variant.empty()) << c.args << "\n" << json;
+    const bool noted = contains(r.output, "note: this variant is known to be biased");
+    EXPECT_EQ(noted, !c.noted.empty()) << c.args << "\n" << r.output;
+    for (const std::string& choice : c.noted) EXPECT_TRUE(contains(r.output, choice + " (")) << c.args << "\n" << r.output;
+    EXPECT_EQ(count_lines(r.output), noted ? 2 : 1) << c.args << "\n" << r.output;  // the note, "wrote ..."
+  }
 }
 
 // The cells of the README's "Defaults" table, by option name.

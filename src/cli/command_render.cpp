@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "cli/commands.h"
+#include "cli/variant.h"
 #include "geometry/bvh.h"
 #include "image/exr_io.h"
 #include "image/png_preview.h"
@@ -91,6 +92,7 @@ SppmSettings sppm_settings_from(const Args& args, const PathOptions& path) {
     sppm.metropolis.exchange = args.choice<ExchangeRule>(option::exchange);
     sppm.metropolis.initial_candidates = int(args.integer(option::initial_state));
   }
+  if (args.method == kRapt) sppm.metropolis.rapt_share = args.choice<RaptShare>(option::rapt_share);
   if (args.method == kOurs) {
     sppm.metropolis.normalization = args.choice<NormalizationMode>(option::normalization);
     sppm.preprocess_passes = int(args.integer(option::preprocess_passes));
@@ -157,6 +159,8 @@ int run_render(const Args& args) {
   const double exposure = args.real(option::exposure);
   const std::string out_path = args.text(option::out);
   if (out_path.empty()) throw InputError("--out: needs a file name");
+  const std::string variant = run_variant(args);
+  const std::string note = bias_note(args);
 
   Timer total;
   Scene scene = read_gltf(scene_path);
@@ -170,6 +174,8 @@ int run_render(const Args& args) {
   RenderContext ctx{scene, bvh, emitters, scene.cameras[size_t(camera_index)], width, height};
 
   make_parent_directory(out_path);
+  // A warning, not progress: --quiet keeps it.
+  if (!note.empty()) std::fprintf(stderr, "photonshoot: %s\n", note.c_str());
   Timer render_timer;
   MethodResult result;
   if (args.method == kEyelight) {
@@ -183,6 +189,7 @@ int run_render(const Args& args) {
   Image& image = result.image;
   image.metadata.insert(image.metadata.end(), {{"version", PHOTONSHOOT_VERSION}, {"scene", scene_path},
                                                {"render_seconds", std::to_string(render_seconds)}});
+  if (!variant.empty()) image.metadata.emplace_back("variant", variant);
   for (const auto& [name, value] : args.values) image.metadata.emplace_back(name.substr(2), value);
   write_exr(out_path, image);
   std::string png_path = preview_path_for(out_path);
@@ -197,8 +204,9 @@ int run_render(const Args& args) {
     result.timings.add("bvh_build_seconds", build_seconds).add("render_seconds", render_seconds)
         .add("total_seconds", total.seconds()).add("peak_memory_mib", peak_memory_mib());
     JsonObject stats;
-    stats.add("version", PHOTONSHOOT_VERSION).add("scene", scene_path).add("method", method)
-        .add("parameters", params).add("counters", result.counters).add("timings", result.timings);
+    stats.add("version", PHOTONSHOOT_VERSION).add("scene", scene_path).add("method", method);
+    if (!variant.empty()) stats.add("variant", variant);
+    stats.add("parameters", params).add("counters", result.counters).add("timings", result.timings);
     make_parent_directory(args.text(option::stats));
     write_text_file(args.text(option::stats), stats.str());
   }

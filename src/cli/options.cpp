@@ -236,6 +236,18 @@ Args parse_args(const std::string& command, const std::vector<std::string>& argv
     if (g != given.end() || !value.empty()) check_value(*o, value, args.method);
     args.values[o->name] = value;
   }
+  // --paper: the published choices (kPaperChoices) for the options the
+  // method reads; one given explicitly with another value contradicts it.
+  if (given.count(option::paper.name)) {
+    for (const VariantChoice& c : kPaperChoices) {
+      if (!(c.methods & args.method)) continue;
+      const std::string name = c.option->name;
+      auto g = given.find(name);
+      if (g != given.end() && g->second != c.value)
+        throw InputError("--paper sets " + name + " " + c.value + ", so " + name + " " + g->second + " contradicts it");
+      args.values[name] = c.value;
+    }
+  }
   return args;
 }
 

@@ -90,9 +90,12 @@ ChainPassRecord MetropolisShooter::run_pass(int64_t iteration, int64_t steps, co
     chain_.reevaluate_current([&](ChainPath& p) { evaluate(p, view); });
   }
 
+  uint64_t pass_uniform = 0, pass_visible = 0;
   auto on_uniform = [&](const ChainPath& y) {
     ++uniform_paths_;
     uniform_visible_ += y.F > 0;
+    ++pass_uniform;
+    pass_visible += y.F > 0;
     if (method_ == PhotonShooting::ours) normalization_.add_uniform_path(y.F);  // Eq. (11)
   };
   const ChainCounters before = chain_.counters();
@@ -112,13 +115,18 @@ ChainPassRecord MetropolisShooter::run_pass(int64_t iteration, int64_t steps, co
   record_.mutations = after.mutations - before.mutations;
   record_.mutations_accepted = after.mutations_accepted - before.mutations_accepted;
   record_.mutation_size = after.d;
+  // RAPT's F normalized on this pass's visible set is V / P_i(V), so Eq.
+  // (5)'s 1/F of a recorded (visible) path is P_i(V), estimated by this
+  // pass's companion paths (notes/metropolis.md, "RAPT's visible share").
+  if (method_ == PhotonShooting::rapt && settings_.rapt_share == RaptShare::pass)
+    record_.flux_scale = share(pass_visible, pass_uniform);
   record_.image_scale = image_scale();
   return record_;
 }
 
 double MetropolisShooter::image_scale() const {
   if (method_ == PhotonShooting::rapt)
-    return uniform_paths_ ? double(uniform_visible_) / double(uniform_paths_) : 0.0;
+    return settings_.rapt_share == RaptShare::pass ? 1.0 : share(uniform_visible_, uniform_paths_);
   return normalization_.available() ? normalization_.value() : 0.0;
 }
 
@@ -153,19 +161,20 @@ void add_counters(const std::vector<ChainPassRecord>& passes, JsonObject* out) {
       .add("exchanges", all.exchanges)
       .add("mutation_size", all.mutation_size)
       .add("image_scale", all.image_scale);
-  std::vector<double> iteration, acceptance, d, exchanges, scale, recorded_share, candidate_share;
+  std::vector<double> iteration, acceptance, d, exchanges, flux_scale, scale, recorded_share, candidate_share;
   for (const ChainPassRecord& p : passes) {
     iteration.push_back(double(p.iteration));
     acceptance.push_back(share(p.mutations_accepted, p.mutations));
     d.push_back(p.mutation_size);
     exchanges.push_back(double(p.exchanges));
+    flux_scale.push_back(p.flux_scale);
     scale.push_back(p.image_scale);
     recorded_share.push_back(share(p.recorded_visible, p.steps));
     candidate_share.push_back(share(p.candidates_visible, p.candidates));
   }
   JsonObject rows;
   rows.add("iteration", iteration).add("acceptance_rate", acceptance).add("mutation_size", d)
-      .add("exchanges", exchanges).add("image_scale", scale).add("recorded_visible_share", recorded_share)
+      .add("exchanges", exchanges).add("flux_scale", flux_scale).add("image_scale", scale).add("recorded_visible_share", recorded_share)
       .add("candidates_visible_share_rvis", candidate_share);
   out->add("chain_passes", rows);
 }

@@ -6,8 +6,11 @@
 // replica_exchange_chain.h); the state after the step is recorded once,
 // a refused proposal recording the previous state again:
 //   RAPT: target V(p), visibility under the hit points' current gather
-//         radii; recorded with weight 1, the photon image scaled by
-//         (visible uniform paths / all uniform paths), a running count.
+//         radii; recorded with weight 1, the pass's flux scaled by the
+//         pass's own visible share of its uniform companion paths
+//         (--rapt-share pass), or the photon image by one running share
+//         over the whole run (running, as published: biased while the
+//         radii shrink; notes/metropolis.md).
 //   ours: target M(p) U(p), U under the fixed visibility radius r_vis;
 //         recorded with weight 1 / M(p), the photon image scaled by f,
 //         Eq. (11), from the uniform companion paths (F = M U / f, Eq. (5)).
@@ -29,12 +32,20 @@ class JsonObject;
 
 enum class PhotonShooting { ups, rapt, ours };
 
+// RAPT's visible share, in the option table's order (--rapt-share).
+enum class RaptShare {
+  pass,     // each pass's own share scales that pass's flux before Eq. (4): consistent
+  running,  // one count over the run scales the image at display (as published)
+};
+
 // Defaults of the command line's options: the option table's (util/option_table.h).
 struct MetropolisSettings {
-  // As published (notes/equations.md: biased for F = M U).
+  // mh: F-invariant (the published swap is biased for F = M U, notes/metropolis.md).
   ExchangeRule exchange = option_default<ExchangeRule>(option::exchange);
-  // f frozen after 10 iterations (paper).
+  // f of Eq. (11) running (the paper freezes it after 10 iterations).
   NormalizationMode normalization = option_default<NormalizationMode>(option::normalization);
+  // RAPT: each pass's own visible share (RAPT as published: a running one).
+  RaptShare rapt_share = option_default<RaptShare>(option::rapt_share);
   int normalization_iterations = kNormalizationIterations;
   // 1: the first visible uniform path (paper); K > 1: resampled by F among K.
   int initial_candidates = option_default<int>(option::initial_state);
@@ -51,7 +62,12 @@ struct ChainPassRecord {
   uint64_t candidates_visible = 0;   // of those, visible under r_vis
   uint64_t exchanges = 0, mutations = 0, mutations_accepted = 0;
   double mutation_size = 0;          // d at the end of the pass
-  double image_scale = 0;            // f (ours) or visible/all uniform (RAPT) at the end of the pass
+  // What the pass's flux phi_i is multiplied by before Eq. (4): RAPT with
+  // --rapt-share pass its uniform companion paths' visible share, else 1.
+  double flux_scale = 1;
+  // What the chain's tau is multiplied by at display, at the end of the
+  // pass: f (ours), the running visible share (RAPT, running) or 1 (RAPT, pass).
+  double image_scale = 0;
 };
 
 // The passes' counts summed; iteration, mutation_size and image_scale are
@@ -61,7 +77,7 @@ ChainPassRecord sum_of_chain_passes(const std::vector<ChainPassRecord>& passes);
 // Adds chain_paths, chain_recorded_visible_share, chain_candidates,
 // chain_candidates_visible_share_rvis and, after at least one pass,
 // acceptance_rate, mutations, exchanges, mutation_size, image_scale and
-// chain_passes (the per-pass rows as arrays).
+// chain_passes (the per-pass rows as arrays, flux_scale among them).
 void add_counters(const std::vector<ChainPassRecord>& passes, JsonObject* out);
 
 class MetropolisShooter {
@@ -73,14 +89,15 @@ class MetropolisShooter {
   void set_scalar_importance(std::vector<double> m_of_pixel) { m_of_pixel_ = std::move(m_of_pixel); }
 
   // Runs `steps` chain steps against this pass's hit points and records the
-  // states into *sums. r_vis must be >= every hit point's gather radius
+  // states into *sums; the record's flux_scale is what the caller must
+  // multiply the pass's phi by before Eq. (4). r_vis must be >= every hit point's gather radius
   // (the tree's largest) or photons could count through paths the target
   // calls invisible; that is checked (std::logic_error). Throws RunError
   // naming the scene when no first state is found.
   ChainPassRecord run_pass(int64_t iteration, int64_t steps, const std::vector<HitPoint>& hit_points,
                            const HitPointKdTree& tree, Real r_vis, PhotonSums* sums);
 
-  // What the recorded flux is multiplied by at display time; 0 until known.
+  // What the chain's tau is multiplied by at display time; 0 until known.
   double image_scale() const;
 
   const ChainCounters& counters() const { return chain_.counters(); }

@@ -56,7 +56,10 @@ void SppmRenderer::run_iteration() {
 
   // 4. Per-pixel statistics.
   t.reset();
-  update_statistics(chain_pass ? FluxSum::chain : FluxSum::uniform);
+  if (chain_pass)
+    update_statistics(FluxSum::chain, stats_.chain_passes.back().flux_scale);
+  else
+    update_statistics(FluxSum::uniform, 1.0);
   time.update += t.seconds();
 }
 
@@ -107,11 +110,11 @@ void SppmRenderer::build_maps() {
   stats_.timings.maps += t.seconds();
 }
 
-void SppmRenderer::update_statistics(FluxSum sum) {
+void SppmRenderer::update_statistics(FluxSum sum, double flux_scale) {
   for (size_t p = 0; p < pixels_.size(); ++p) {
     int32_t j = eye_.hit_point_of_pixel[p];
     double M = j >= 0 ? sums_.M[size_t(j)] : 0.0;
-    Rgb phi = j >= 0 ? sums_.phi[size_t(j)] : Rgb();
+    Rgb phi = j >= 0 ? sums_.phi[size_t(j)] * flux_scale : Rgb();
     photons_per_pixel_[p] += M;
     // Eq. (1), (13) or (2), (4).
     update_pixel_statistics(pixels_[p], M, phi, sum, settings_.radius_rule, iteration_, settings_.alpha, R_floor_);

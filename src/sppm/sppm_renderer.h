@@ -99,7 +99,9 @@ class SppmRenderer {
   void fix_initial_radius();
   void build_tree();
   void build_maps();
-  void update_statistics(FluxSum sum);
+  // flux_scale multiplies the pass's phi before Eq. (4) (RAPT's per-pass
+  // share, ChainPassRecord::flux_scale; 1 otherwise).
+  void update_statistics(FluxSum sum, double flux_scale);
 
   const RenderContext& ctx_;
   SppmSettings settings_;

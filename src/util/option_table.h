@@ -110,11 +110,19 @@ inline constexpr Option dump = text_option(
     "--dump", "DIR", "", kSppmMethods, "render",
     "dump the last iteration's hit points and per-pixel statistics, for ours its maps (notes/formats.md)");
 inline constexpr Option exchange = choice_option(
-    "--exchange", "RULE", {"paper", "mh"}, "paper", kChainMethods,
-    "replica exchange: paper (a visible uniform path becomes the state, as published) or mh (accepted with "
-    "min(1, F(y)/F(x)))");
-inline constexpr Option normalization = choice_option("--normalization", "MODE", {"frozen", "running"}, "frozen", kOurs,
-                                                      "f of Eq. (11) frozen after 10 iterations (paper) or running");
+    "--exchange", "RULE", {"paper", "mh"}, "mh", kChainMethods,
+    "replica exchange: mh (accepted with min(1, F(y)/F(x)): keeps F) or paper (a visible uniform path becomes the "
+    "state, as published: biased for ours' F = M U)");
+inline constexpr Option normalization = choice_option(
+    "--normalization", "MODE", {"frozen", "running"}, "running", kOurs,
+    "f of Eq. (11) running over every chain pass, or frozen after 10 iterations (paper: a per-seed brightness error)");
+inline constexpr Option rapt_share = choice_option(
+    "--rapt-share", "SHARE", {"pass", "running"}, "pass", kRapt,
+    "RAPT's visible share: each pass's own, scaling that pass's flux, or one running count over the run (as "
+    "published: biased while the radii shrink)");
+inline constexpr Option paper = flag_option(
+    "--paper", kChainMethods,
+    "the published choices: --exchange paper, --normalization frozen (ours), --rapt-share running (rapt)");
 inline constexpr Option initial_state = integer_option(
     "--initial-state", "K", 1, 1, 1 << 20, kChainMethods,
     "1: first visible uniform path (paper); K > 1: resampled by F among K uniform paths");
@@ -153,15 +161,45 @@ inline constexpr Option diff = text_option("--diff", "FILE.exr", "", kEveryMetho
 
 }  // namespace option
 
-inline constexpr std::array<const Option*, 29> kOptionTable = {
+inline constexpr std::array<const Option*, 31> kOptionTable = {
     &option::method,        &option::spp,           &option::iterations,        &option::seconds,
     &option::photons,       &option::alpha,         &option::radius,            &option::radius_rule,
     &option::reference,     &option::dump,          &option::exchange,          &option::normalization,
+    &option::rapt_share,    &option::paper,
     &option::initial_state, &option::preprocess_passes, &option::visibility_radius, &option::delta,
     &option::k,             &option::rho_mid,       &option::median_window,     &option::width,
     &option::height,        &option::seed,          &option::max_depth,         &option::camera,
     &option::out,           &option::exposure,      &option::stats,             &option::quiet,
     &option::diff};
+
+// A variant choice: an option's value, for the methods in `methods`.
+struct VariantChoice {
+  const Option* option;
+  const char* value;
+  MethodSet methods;
+};
+
+// What --paper sets (the published algorithms as printed; notes/metropolis.md),
+// for the methods that read each option. The table's defaults are the
+// consistent choices.
+inline constexpr std::array<VariantChoice, 3> kPaperChoices = {{
+    {&option::exchange, "paper", kChainMethods},
+    {&option::normalization, "frozen", kOurs},
+    {&option::rapt_share, "running", kRapt},
+}};
+
+// The choices known to be biased, each with why in a few words, for the
+// note on stderr (notes/metropolis.md measures each). The published
+// exchange is exact for RAPT's 0/1 target, so it is listed for ours only.
+struct BiasedChoice {
+  VariantChoice choice;
+  const char* why;
+};
+inline constexpr std::array<BiasedChoice, 3> kBiasedChoices = {{
+    {{&option::exchange, "paper", kOurs}, "its chain does not sample F = M U"},
+    {{&option::normalization, "frozen", kOurs}, "a per-seed brightness error of 1-3 % that never averages out"},
+    {{&option::rapt_share, "running", kRapt}, "too bright while the radii shrink"},
+}};
 
 // An option's default as the type of the settings field it initializes;
 // an enum field takes the default choice's index (its enum lists the
