@@ -5,10 +5,12 @@
 #
 #   tests/experiments/run_experiments.sh quick|scaled|full
 #
-# Methods: ups (uniform shooting), rapt, ours-paper (the paper's method with
-# its published exchange), ours-mh (with the exchange that keeps F
-# invariant; notes/equations.md, "Replica exchange"). RAPT's target is 0/1, where both
-# exchanges are the same rule, so it runs once.
+# Methods, the defaults (which converge) beside the published choices
+# (--paper; notes/metropolis.md): ups (uniform shooting), rapt (RAPT with
+# its per-pass visible share), rapt-paper (its running share, as
+# published), ours-paper (the paper's method as published: its exchange,
+# f frozen after 10 passes), ours-mh (the defaults: the exchange that keeps
+# F invariant, f running; notes/equations.md, "Replica exchange").
 #
 # Variants:
 #   quick  80x60 (Cornell 64x64), a tenth of the paper's photons per pass,
@@ -24,13 +26,13 @@
 #          iterations, with as many photons per pixel, as the full run would:
 #          the same regime in a sixteenth of the time (notes/results.md says
 #          where this holds). Needs scenes/reference-scaled/ (make
-#          references-scaled, ~32 min). 4 methods x 3 seeds x 600 s = 2 h of
-#          runs: about 65 min wall clock with JOBS=2. Resumes like full.
+#          references-scaled, ~32 min). 5 methods x 3 seeds x 600 s = 2.5 h of
+#          runs: about 80 min wall clock with JOBS=2. Resumes like full.
 #   full   the paper's settings: 640x480 (Cornell 512x512, Table 1) with
 #          200K / 100K / 50K photons per pass, budgets Door 10 and 60 min,
 #          Dark Room 60 min, Cornell 30 min, seeds 1 2 3; needs
-#          scenes/reference_<scene>.exr (make references). 4 methods x 3
-#          seeds x 160 min = 32 h of runs: about 16 h wall clock with JOBS=2.
+#          scenes/reference_<scene>.exr (make references). 5 methods x 3
+#          seeds x 160 min = 40 h of runs: about 20 h wall clock with JOBS=2.
 #          Runs already finished (their final.csv exists) are kept, so an
 #          interrupted full run resumes; delete notes/results/full/runs to
 #          start over.
@@ -64,7 +66,7 @@ JOBS=${JOBS:-2}
 TIME_SCALE=${TIME_SCALE:-1}
 OUT=${RESULTS_DIR:-notes/results/$variant}
 if [ "$variant" = scaled ]; then REF_DIR=${REF_DIR:-scenes/reference-scaled}; else REF_DIR=${REF_DIR:-scenes}; fi
-METHODS="ups rapt ours-paper ours-mh"
+METHODS="ups rapt rapt-paper ours-paper ours-mh"
 
 # scene width height photons exposure budgets (seconds, before TIME_SCALE)
 if [ "$variant" = quick ]; then
@@ -87,9 +89,10 @@ fi
 method_flags() {
   case "$1" in
     ups) echo "--method ups" ;;
-    rapt) echo "--method rapt --exchange paper" ;;
-    ours-paper) echo "--method ours --exchange paper" ;;
-    ours-mh) echo "--method ours --exchange mh" ;;
+    rapt) echo "--method rapt" ;;
+    rapt-paper) echo "--method rapt --paper" ;;
+    ours-paper) echo "--method ours --paper" ;;
+    ours-mh) echo "--method ours" ;;
   esac
 }
 

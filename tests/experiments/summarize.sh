@@ -51,7 +51,7 @@ function sort_budgets(s,   i, j, t) {
   for (i = 1; i <= nbudgets[s]; i++) for (j = i + 1; j <= nbudgets[s]; j++)
     if (budget_list[s, j] + 0 < budget_list[s, i] + 0) { t = budget_list[s, i]; budget_list[s, i] = budget_list[s, j]; budget_list[s, j] = t }
 }
-BEGIN { split("door darkroom cornell", scene_order, " "); split("ups rapt ours-paper ours-mh", method_order, " ") }'
+BEGIN { split("door darkroom cornell", scene_order, " "); nmethods = split("ups rapt rapt-paper ours-paper ours-mh", method_order, " ") }'
 
 # Table 1. The paper's values by scene and budget rank (Door: 10 min, then
 # 60 min; one budget for the others), from its Table 1.
@@ -96,10 +96,10 @@ END {
     sort_budgets(s)  # rank 1 is the shorter budget
     for (r = 1; r <= nbudgets[s]; r++) {
       b = budget_list[s, r]
-      for (mi = 1; mi <= 4; mi++) {
+      for (mi = 1; mi <= nmethods; mi++) {
         m = method_order[mi]; k = s SUBSEP b SUBSEP m
         if (!cnt[k]) continue
-        pm = (m ~ /^ours/) ? "ours" : m
+        pm = (m ~ /^ours/) ? "ours" : (m ~ /^rapt/) ? "rapt" : m
         pv = ((s, r, pm) in paper) ? paper[s, r, pm] : "-"
         chain = (m == "ups") ? "-" : cell(k, "chain")
         cand = (m == "ups") ? cell(k, "unirvis") : cell(k, "cand")
@@ -141,7 +141,7 @@ END {
     sort_budgets(s)
     for (bi = 1; bi <= nbudgets[s]; bi++) {
       b = budget_list[s, bi]; ku = s SUBSEP b SUBSEP "ups"
-      for (mi = 1; mi <= 4; mi++) {
+      for (mi = 1; mi <= nmethods; mi++) {
         m = method_order[mi]; k = s SUBSEP b SUBSEP m
         if (!n[k]) continue
         kr = s SUBSEP b SUBSEP "rapt"
@@ -242,7 +242,7 @@ END {
     printf "## %s (budget %s s; UPS worst RMSE %.4g)\n\n", s, maxb[s], upsworst[s]
     printf "| method |"; for (l = 1; l <= nl; l++) printf " %sx = %.4g |", mult[l], mult[l] * upsworst[s]; print " speedup at 1x |"
     printf "|---|"; for (l = 1; l <= nl; l++) printf "---|"; print "---|"
-    for (mi = 1; mi <= 4; mi++) {
+    for (mi = 1; mi <= nmethods; mi++) {
       meth = method_order[mi]
       if (!nseeds[s, meth]) continue
       printf "| %s |", meth
@@ -318,7 +318,7 @@ END {
     sort_budgets(s)
     for (bi = 1; bi <= nbudgets[s]; bi++) {
       b = budget_list[s, bi]
-      for (mi = 1; mi <= 4; mi++) {
+      for (mi = 1; mi <= nmethods; mi++) {
         m = method_order[mi]; k = s SUBSEP b SUBSEP m
         if (!n[k]) continue
         tpp = (chain[k] > 0) ? sprintf("%.2f", (chain[k] + muts[k]) / chain[k]) : "-"
