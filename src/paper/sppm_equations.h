@@ -80,7 +80,8 @@ inline Rgb uniform_photon_flux_contribution(const Rgb& f_r, const Rgb& phi_p) { 
 // density F(P): Eq. (3)'s term divided by F(P),
 //   f_r(x_i, w_i, w_p) * phi_p(x_p, w_p) / F(P),
 // with the path's weight inv_F = 1 / F(P) (UPS: 1, which multiplies Eq.
-// (3)'s term exactly; RAPT: visible uniform paths / all uniform paths; the
+// (3)'s term exactly; RAPT: the pass's visible uniform paths / all its
+// uniform paths, applied to the pass's flux once the pass is over; the
 // paper: f / (M(P) U(P))). One gather routine serves every method: the
 // paper itself derives (5) as (3) with the omitted 1/F(P) written out.
 // A chain state always has F(P) > 0 (notes/equations.md, Eq. (5)),
@@ -155,8 +156,9 @@ void update_pixel_statistics(SppmPixelStats& s, double M_i, const Rgb& phi_i, Fl
 
 // The flux the radiance estimate divides (sppm_radiance's tau): the UPS
 // passes' sum as it is, the chain passes' times chain_image_scale (RAPT:
-// visible / all uniform paths; the paper's method: f, Eq. (11); 0 while
-// unknown or without a chain).
+// 1, each pass's flux already scaled by its own visible share, or with
+// --rapt-share running the running share; the paper's method: f, Eq.
+// (11); 0 while unknown or without a chain).
 inline Rgb pooled_flux(const SppmPixelStats& s, double chain_image_scale) {
   return s.tau_uniform + s.tau_chain * chain_image_scale;
 }

@@ -113,9 +113,8 @@ inline constexpr Option exchange = choice_option(
     "--exchange", "RULE", {"paper", "mh"}, "mh", kChainMethods,
     "replica exchange: mh (accepted with min(1, F(y)/F(x)): keeps F) or paper (a visible uniform path becomes the "
     "state, as published: biased for ours' F = M U)");
-inline constexpr Option normalization = choice_option(
-    "--normalization", "MODE", {"frozen", "running"}, "running", kOurs,
-    "f of Eq. (11) running over every chain pass, or frozen after 10 iterations (paper: a per-seed brightness error)");
+inline constexpr Option normalization = choice_option("--normalization", "MODE", {"frozen", "running"}, "running", kOurs,
+                                                      "f of Eq. (11) running, or frozen after 10 iterations (paper)");
 inline constexpr Option rapt_share = choice_option(
     "--rapt-share", "SHARE", {"pass", "running"}, "pass", kRapt,
     "RAPT's visible share: each pass's own, scaling that pass's flux, or one running count over the run (as "
