@@ -7,6 +7,7 @@
 
 #include "cli/commands.h"
 #include "cli/output_paths.h"
+#include "cli/variant.h"
 #include "geometry/bvh.h"
 #include "image/exr_io.h"
 #include "image/png_preview.h"
@@ -126,6 +127,7 @@ SppmSettings sppm_settings_from(const Args& args, const PathOptions& path) {
     sppm.metropolis.exchange = args.choice<ExchangeRule>(option::exchange);
     sppm.metropolis.initial_candidates = int(args.integer(option::initial_state));
   }
+  if (args.method == kRapt) sppm.metropolis.rapt_share = args.choice<RaptShare>(option::rapt_share);
   if (args.method == kOurs) {
     sppm.metropolis.normalization = args.choice<NormalizationMode>(option::normalization);
     sppm.preprocess_passes = int(args.integer(option::preprocess_passes));
@@ -187,6 +189,8 @@ int run_render(const Args& args) {
   const int camera_index = int(args.integer(option::camera));
   const double exposure = args.real(option::exposure);
   const RenderFiles files = check_render_files(args, scene_path);
+  const std::string variant = run_variant(args);
+  const std::string note = bias_note(args);
 
   Timer total;
   Scene scene = read_gltf(scene_path);
@@ -199,6 +203,8 @@ int run_render(const Args& args) {
   EmitterTable emitters = build_emitter_table(scene);
   RenderContext ctx{scene, bvh, emitters, scene.cameras[size_t(camera_index)], width, height};
 
+  // A warning, not progress: --quiet keeps it.
+  if (!note.empty()) std::fprintf(stderr, "photonshoot: %s\n", note.c_str());
   Timer render_timer;
   MethodResult result;
   if (args.method == kEyelight) {
@@ -217,6 +223,7 @@ int run_render(const Args& args) {
   if (signal) image.metadata.emplace_back("interrupted", interrupt_name(signal));
   image.metadata.insert(image.metadata.end(), {{"version", PHOTONSHOOT_VERSION}, {"scene", scene_path},
                                                {"render_seconds", std::to_string(render_seconds)}});
+  if (!variant.empty()) image.metadata.emplace_back("variant", variant);
   for (const auto& [name, value] : args.values) image.metadata.emplace_back(name.substr(2), value);
   // The image first, its preview, the statistics, then the dumps.
   write_exr(files.out, image);
@@ -233,6 +240,7 @@ int run_render(const Args& args) {
     JsonObject stats;
     stats.add("version", PHOTONSHOOT_VERSION).add("scene", scene_path).add("method", method);
     if (signal) stats.add("interrupted", interrupt_name(signal));
+    if (!variant.empty()) stats.add("variant", variant);
     stats.add("parameters", params).add("counters", result.counters).add("timings", result.timings);
     write_file_atomically(files.stats, stats.str() + "\n");
   }
