@@ -184,6 +184,26 @@ inline int add_mesh(tinygltf::Model& model, const TriangleMesh& mesh, int materi
   tinygltf::Primitive primitive;
   primitive.indices = int(model.accessors.size() - 2);
   primitive.attributes["POSITION"] = int(model.accessors.size() - 1);
+  if (!mesh.normals.empty()) {
+    if (mesh.normals.size() != mesh.positions.size())
+      throw std::invalid_argument(mesh.name + ": NORMAL needs one normal per position");
+    std::vector<unsigned char> normal_bytes;
+    for (const Vec3& n : mesh.normals) {
+      for (int axis = 0; axis < 3; ++axis) {
+        float f = n[axis];
+        uint32_t bits;
+        std::memcpy(&bits, &f, 4);
+        append_le(normal_bytes, bits, 4);
+      }
+    }
+    tinygltf::Accessor normals;
+    normals.bufferView = add_buffer_view(model, normal_bytes, TINYGLTF_TARGET_ARRAY_BUFFER);
+    normals.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+    normals.type = TINYGLTF_TYPE_VEC3;
+    normals.count = mesh.normals.size();
+    model.accessors.push_back(normals);
+    primitive.attributes["NORMAL"] = int(model.accessors.size() - 1);
+  }
   primitive.material = material;
   primitive.mode = TINYGLTF_MODE_TRIANGLES;
   tinygltf::Mesh m;

@@ -25,6 +25,7 @@ struct TriangleMesh {
   std::string name;
   std::vector<Vec3> positions;
   std::vector<uint16_t> indices;  // three per triangle
+  std::vector<Vec3> normals;      // glTF NORMAL, one unit vector per position, or none (flat shading)
 
   size_t triangle_count() const { return indices.size() / 3; }
 };
@@ -203,7 +204,14 @@ inline void add_icosphere(TriangleMesh& mesh, double radius, int subdivisions) {
     faces.swap(finer);
   }
   uint16_t first = uint16_t(mesh.positions.size());
-  for (const auto& p : v) add_vertex(mesh, Vec3(Real(radius * p[0]), Real(radius * p[1]), Real(radius * p[2])));
+  // A sphere: the shading normal at a vertex is its direction from the
+  // centre (glTF NORMAL, written beside POSITION), so it renders smooth.
+  if (mesh.normals.size() != mesh.positions.size())
+    throw std::invalid_argument(mesh.name + ": an icosphere needs a mesh whose vertices all carry normals");
+  for (const auto& p : v) {
+    add_vertex(mesh, Vec3(Real(radius * p[0]), Real(radius * p[1]), Real(radius * p[2])));
+    mesh.normals.push_back(Vec3(Real(p[0]), Real(p[1]), Real(p[2])));
+  }
   for (const auto& f : faces) {
     // The rings above are listed without regard to winding: orient each
     // face outward, which on a convex mesh about the origin means its

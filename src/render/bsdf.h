@@ -3,11 +3,19 @@
 // class hierarchy. Shared by the path tracer, the SPPM eye pass and the
 // photon pass, so every method scatters identically.
 //
-// Conventions: ng is the unit geometric normal (front side = winding),
-// wo the unit direction back along the arriving ray (towards the previous
-// vertex), wi the sampled unit direction of the next ray. Diffuse and
-// mirror surfaces scatter on both sides (walls are single-sided geometry);
-// glass is entered from its front side.
+// Conventions: ng is the unit geometric normal (front side = winding), ns
+// the unit shading normal (geometry/shading_normal.h; ns == ng on a flat
+// triangle), wo the unit direction back along the arriving ray (towards
+// the previous vertex), wi the sampled unit direction of the next ray.
+// Diffuse and mirror surfaces scatter on both sides (walls are
+// single-sided geometry); glass is entered from its front side.
+//
+// Shading normals (notes/design.md, "Shading normals"): ng decides the
+// side (reflection stays on wo's side of ng, refraction crosses it: no
+// light through a surface); ns gives the cosines, the mirror and Snell
+// directions and Fresnel. A specular direction about ns that lands on the
+// wrong side of ng is recomputed about ng (no black facets at grazing
+// views); a diffuse direction on the wrong side of ng has f = 0.
 #pragma once
 
 #include "math/rgb.h"
@@ -24,13 +32,19 @@ enum class TransportMode { Radiance, Importance };
 
 struct BsdfSample {
   Vec3 wi;
-  Rgb weight;        // f * |cos(wi, ng)| / pdf: the throughput multiplier
+  Rgb weight;        // f * |cos(wi, ns)| / pdf: the throughput multiplier (photons: times the adjoint correction)
+  Vec3 ns;           // the shading normal the event used, on wo's side (ng where it fell back)
   double pdf = 0;    // solid-angle density; for specular lobes, the lobe's discrete probability
   bool specular = false;
 };
 
 // Lambertian BRDF value rho / pi (Eq. (3)'s f_r for a diffuse hit point).
 inline Rgb diffuse_brdf(const Material& m) { return m.albedo / kPiD; }
+
+// The cosine a diffuse surface weighs light arriving along wi with, seen
+// from wo: max(0, wi . ns') when wi is on wo's side of ng, else 0 (ns'
+// turned to that side). Next-event estimation multiplies f by it.
+double diffuse_cosine(const Vec3& ng, const Vec3& ns, const Vec3& wo, const Vec3& wi);
 
 // Unpolarized Fresnel reflectance of a smooth dielectric interface;
 // cos_i > 0 on the side of index eta_i. Returns 1 on total internal reflection.
@@ -43,8 +57,15 @@ inline Vec3 reflect(const Vec3& w, const Vec3& n) { return n * (2 * dot(w, n)) -
 // glass lobe; u1 u2 the diffuse direction), as the fixed photon-path layout
 // of notes/equations.md requires: every number always drives the same decision.
 // Returns false when no direction can be sampled (a grazing arrival exactly
-// in the surface plane), which ends the path.
-bool sample_bsdf(const Material& m, const Vec3& ng, const Vec3& wo, Real u_lobe, Real u1, Real u2,
-                 TransportMode mode, BsdfSample* out);
+// in the surface plane, a diffuse direction below ng), which ends the path.
+//
+// Diffuse, Radiance: cosine about ns' (the eye path's cosine). Diffuse,
+// Importance: cosine about ng', weight rho |wi . ns'| / |wi . ng'|, and 0
+// (false) when the photon arrives below ns' (wo . ns' <= 0): the adjoint of
+// the Radiance kernel rho/pi max(0, wi . ns') (notes/equations.md); the
+// caller multiplies by adjoint_shading_correction with out->ns. With
+// ns == ng both modes sample exactly as without shading normals.
+bool sample_bsdf(const Material& m, const Vec3& ng, const Vec3& ns, const Vec3& wo, Real u_lobe, Real u1,
+                 Real u2, TransportMode mode, BsdfSample* out);
 
 }  // namespace ps

@@ -15,6 +15,10 @@ struct RenderContext {
   const Camera& camera;
   int width;
   int height;
+  // Test-only switch (tests/test_shading_normals.cpp): false scatters
+  // photons as eye paths do, without Veach's adjoint correction
+  // (sppm/photon_path.h), to show that the comparison with pt then fails.
+  bool photon_adjoint_correction = true;
 };
 
 // The random-number stream of one pixel: independent of the order pixels

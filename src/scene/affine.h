@@ -56,6 +56,24 @@ inline double determinant(const Affine& m) {
          a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
 }
 
+// Normal vectors map by the inverse transpose of the linear part: the
+// cofactor matrix (det A^-T) times the sign of det, then normalized by the
+// caller. Zero when the map is singular.
+inline Vec3d apply_to_normal(const Affine& m, const Vec3d& n) {
+  const auto& a = m.a;
+  double c[3][3];
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      int i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      c[i][j] = a[i1][j1] * a[i2][j2] - a[i1][j2] * a[i2][j1];
+    }
+  }
+  double sign = determinant(m) < 0 ? -1.0 : 1.0;
+  Vec3d r;
+  for (int i = 0; i < 3; ++i) r[i] = sign * (c[i][0] * n[0] + c[i][1] * n[1] + c[i][2] * n[2]);
+  return r;
+}
+
 inline bool is_finite(const Affine& m) {
   for (int i = 0; i < 3; ++i) {
     if (!std::isfinite(m.t[i])) return false;

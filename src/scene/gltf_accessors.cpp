@@ -1,5 +1,6 @@
 #include "scene/gltf_accessors.h"
 
+#include <cmath>
 #include <cstring>
 #include <sstream>
 
@@ -205,6 +206,30 @@ std::vector<Vec3> read_positions(const tinygltf::Model& model, int accessor,
     positions[i] = p;
   }
   return positions;
+}
+
+std::vector<Vec3> read_normals(const tinygltf::Model& model, int accessor, const std::string& path) {
+  check_accessor_exists(model, accessor, path);
+  const tinygltf::Accessor& a = model.accessors[size_t(accessor)];
+  if (a.type != TINYGLTF_TYPE_VEC3 || a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+    throw gltf_error(path, accessor_name(accessor) + " (NORMAL) is " + type_name(a.type) + " of " +
+                               component_type_name(a.componentType) + "; normals must be VEC3 of FLOAT");
+  constexpr size_t kElementSize = 12;
+  std::vector<unsigned char> bytes = read_elements(model, accessor, kElementSize, path);
+  std::vector<Vec3> normals(a.count);
+  for (size_t i = 0; i < a.count; ++i) {
+    const unsigned char* e = &bytes[i * kElementSize];
+    Vec3 n(read_float_le(e), read_float_le(e + 4), read_float_le(e + 8));
+    double len = std::sqrt(double(n.x) * n.x + double(n.y) * n.y + double(n.z) * n.z);
+    if (!is_finite(n) || !(len > 0)) {
+      std::ostringstream s;
+      s << accessor_name(accessor) << ", element " << i << ": normal (" << n.x << ", " << n.y << ", " << n.z
+        << ") is " << (is_finite(n) ? "of zero length" : "not finite");
+      throw gltf_error(path, s.str());
+    }
+    normals[i] = Vec3(Real(n.x / len), Real(n.y / len), Real(n.z / len));
+  }
+  return normals;
 }
 
 std::vector<uint32_t> read_indices(const tinygltf::Model& model, int accessor,

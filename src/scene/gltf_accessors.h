@@ -20,6 +20,10 @@ namespace ps {
 std::vector<Vec3> read_positions(const tinygltf::Model& model, int accessor,
                                  const std::string& path);
 
+// Elements of a NORMAL accessor: VEC3 of FLOAT, each finite and of nonzero
+// length, returned normalized (glTF 2.0 section 3.7.2.1: unit length).
+std::vector<Vec3> read_normals(const tinygltf::Model& model, int accessor, const std::string& path);
+
 // Elements of an index accessor: SCALAR of UNSIGNED_BYTE / SHORT / INT,
 // each below vertex_count.
 std::vector<uint32_t> read_indices(const tinygltf::Model& model, int accessor,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -203,6 +204,47 @@ bool is_degenerate(const Triangle& t) {
   return !is_finite(n) || (n.x == 0 && n.y == 0 && n.z == 0);
 }
 
+// The primitive's NORMAL, one per vertex and unit length, or nothing (flat).
+std::vector<Vec3> primitive_normals(const SceneBuilder& b, const tinygltf::Primitive& primitive,
+                                    size_t vertex_count, const std::string& name) {
+  auto normal = primitive.attributes.find("NORMAL");
+  if (normal == primitive.attributes.end()) return {};
+  std::vector<Vec3> normals =
+      read_normals(b.model, checked_accessor(b, normal->second, name + "'s NORMAL"), b.path);
+  if (normals.size() != vertex_count)
+    throw gltf_error(b.path, name + "'s NORMAL has " + std::to_string(normals.size()) + " elements, its POSITION " +
+                                 std::to_string(vertex_count));
+  return normals;
+}
+
+// A corner normal this close to the face normal (|cos| >= 1 - 1e-6, about
+// 0.08 degrees) is the face normal written in float: a triangle whose three
+// corners all are is shaded flat, bit for bit as without NORMAL.
+constexpr double kFlatNormalCosine = 1 - 1e-6;
+
+// World-space unit corner normals of triangle t (already in world space
+// and, when mirrored, with corners 1 and 2 swapped), or all zero (flat).
+VertexNormals world_vertex_normals(const Triangle& t, const std::vector<Vec3>& normals, const uint32_t* corner,
+                                   const Affine& world, bool mirrored) {
+  Vec3 g = triangle_normal(t);
+  double g_len = std::sqrt(double(g.x) * g.x + double(g.y) * g.y + double(g.z) * g.z);
+  if (!(g_len > 0)) return VertexNormals{};
+  VertexNormals vn;
+  bool all_flat = true;
+  for (int k = 0; k < 3; ++k) {
+    const Vec3& n = normals[corner[k]];
+    Vec3d w = apply_to_normal(world, Vec3d{n.x, n.y, n.z});
+    double len = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+    if (!(len > 0) || !std::isfinite(len)) return VertexNormals{};  // singular transform: flat
+    size_t slot = size_t(k);
+    if (mirrored && k > 0) slot = size_t(3 - k);  // follows the swap of p[1] and p[2]
+    vn.n[slot] = Vec3(Real(w[0] / len), Real(w[1] / len), Real(w[2] / len));
+    double cos_g = (w[0] * g.x + w[1] * g.y + w[2] * g.z) / (len * g_len);
+    all_flat = all_flat && std::abs(cos_g) >= kFlatNormalCosine;
+  }
+  return all_flat ? VertexNormals{} : vn;
+}
+
 void add_primitive(SceneBuilder& b, const tinygltf::Primitive& primitive, const std::string& name,
                    const Affine& world, int node_index) {
   if (primitive.mode != TINYGLTF_MODE_TRIANGLES) {
@@ -219,6 +261,7 @@ void add_primitive(SceneBuilder& b, const tinygltf::Primitive& primitive, const 
   std::vector<Vec3> positions =
       read_positions(b.model, checked_accessor(b, position->second, name + "'s POSITION"), b.path);
   std::vector<uint32_t> corners = primitive_corners(b, primitive, positions.size(), name);
+  std::vector<Vec3> normals = primitive_normals(b, primitive, positions.size(), name);
   // Hits name a triangle by an int32 number (notes/formats.md); the BVH needs them all to fit.
   if (corners.size() / 3 > size_t(std::numeric_limits<int32_t>::max()) - b.scene.triangles.size())
     throw gltf_error(b.path, "more triangles than 32-bit triangle numbers can hold");
@@ -240,7 +283,14 @@ void add_primitive(SceneBuilder& b, const tinygltf::Primitive& primitive, const 
     b.scene.triangles.push_back(t);
     b.scene.material_of.push_back(material);
     b.scene.degenerate.push_back(degenerate ? 1 : 0);
+    if (!normals.empty() || !b.scene.vertex_normals.empty()) {
+      VertexNormals vn;
+      if (!normals.empty() && !degenerate) vn = world_vertex_normals(t, normals, &corners[c], world, mirrored);
+      b.scene.vertex_normals.resize(b.scene.triangles.size() - 1);  // earlier triangles: flat
+      b.scene.vertex_normals.push_back(vn);
+    }
   }
+  if (!normals.empty()) b.scene.meshes_with_normals.push_back(name);
 }
 
 void add_mesh(SceneBuilder& b, int node_index, const Affine& world) {

@@ -45,6 +45,10 @@ void describe_triangles(const Scene& scene, std::ostream& out) {
     out << "bounds min: " << triple(lo) << "\n";
     out << "bounds max: " << triple(hi) << "\n";
   }
+  // glTF NORMAL: those primitives are smooth-shaded, the others flat.
+  out << "shading normals: " << scene.meshes_with_normals.size() << " primitive"
+      << (scene.meshes_with_normals.size() == 1 ? "" : "s") << " with NORMAL, the rest flat\n";
+  for (const std::string& name : scene.meshes_with_normals) out << "normals: " << name << "\n";
 }
 
 void describe_materials(const Scene& scene, std::ostream& out) {

@@ -6,6 +6,7 @@
 #include "math/rng.h"
 #include "paper/importance_equations.h"
 #include "render/bsdf.h"
+#include "render/shading_correction.h"
 #include "util/json_writer.h"
 
 namespace ps {
@@ -38,17 +39,20 @@ EyePass trace_eye_pass(const RenderContext& ctx, uint64_t seed, int64_t iteratio
         if (!ctx.bvh.intersect(ray, &hit)) break;
         const Material& m = ctx.scene.material(hit.triangle);
         Vec3 wo = -ray.d;
+        Vec3 ns = ctx.scene.shading_normal(hit);
         pass.emission[pixel] += beta * emitted_radiance(m, hit.ng, wo);
         if (!m.is_specular()) {
           pass.hit_point_of_pixel[pixel] = int32_t(pass.hit_points.size());
-          pass.hit_points.push_back(HitPoint{hit.p, face_forward(hit.ng, wo), beta, ctx.scene.material_of[size_t(hit.triangle)],
-                                             int32_t(pixel)});
+          // n_g decides which photons face the hit point, n_s weighs them (photon_gather.h).
+          OrientedNormals o = orient_normals(hit.ng, ns, wo);
+          pass.hit_points.push_back(
+              HitPoint{hit.p, o.ng, o.ns, beta, ctx.scene.material_of[size_t(hit.triangle)], int32_t(pixel)});
           break;
         }
         if (bounce == max_depth) break;
         Real u_lobe = rng.uniform(), u1 = rng.uniform(), u2 = rng.uniform();
         BsdfSample bs;
-        if (!sample_bsdf(m, hit.ng, wo, u_lobe, u1, u2, TransportMode::Radiance, &bs)) break;
+        if (!sample_bsdf(m, hit.ng, ns, wo, u_lobe, u1, u2, TransportMode::Radiance, &bs)) break;
         beta = eye_path_throughput_scattered(beta, bs.weight);  // Eq. (7)
         if (bounce + 1 >= kEyeRouletteStart) {
           double q = std::min(0.95, beta.max());

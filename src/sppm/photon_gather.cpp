@@ -2,6 +2,7 @@
 
 #include "paper/sppm_equations.h"
 #include "render/bsdf.h"
+#include "render/shading_correction.h"
 
 namespace ps {
 
@@ -11,10 +12,12 @@ size_t record_photon_path(const PhotonPath& path, double inv_F, const std::vecto
   for (const PhotonDeposit& d : path.deposits) {
     tree.for_each_containing(d.p, [&](uint32_t j) {
       const HitPoint& hp = hit_points[j];
-      if (dot(d.wi, hp.n) <= 0) return;  // from behind the hit point's surface
+      if (dot(d.wi, hp.n) <= 0) return;  // from behind the hit point's surface (n_g)
       const Material& m = scene.materials[hp.material];
       sums->M[j] += 1;
-      sums->phi[j] += hp.beta * photon_flux_contribution(diffuse_brdf(m), d.flux, inv_F);  // Eq. (5)
+      // f_r with the shading cosine per geometric cosine (1 where flat)
+      Rgb f_r = diffuse_brdf(m) * shading_cosine_ratio(d.wi, hp.ns, hp.n);
+      sums->phi[j] += hp.beta * photon_flux_contribution(f_r, d.flux, inv_F);  // Eq. (5)
       ++counted;
     });
   }

@@ -5,6 +5,7 @@
 #include "geometry/spawn.h"
 #include "math/sampling.h"
 #include "render/bsdf.h"
+#include "render/shading_correction.h"
 
 namespace ps {
 
@@ -39,7 +40,15 @@ void trace_photon_path(const RenderContext& ctx, const Real* u, int max_depth, P
 
     const Real* v = u + 5 + 4 * k;
     BsdfSample bs;
-    if (!sample_bsdf(m, hit.ng, wo, v[0], v[1], v[2], TransportMode::Importance, &bs)) return;
+    Vec3 ns = ctx.scene.shading_normal(hit);
+    if (!ctx.photon_adjoint_correction && !m.is_specular()) {
+      // Test-only: the photon scattered as an eye path would be (render_context.h).
+      if (!sample_bsdf(m, hit.ng, ns, wo, v[0], v[1], v[2], TransportMode::Radiance, &bs)) return;
+    } else {
+      if (!sample_bsdf(m, hit.ng, ns, wo, v[0], v[1], v[2], TransportMode::Importance, &bs)) return;
+      // Veach's adjoint correction (notes/equations.md), about the normals the event used.
+      bs.weight *= adjoint_shading_correction(wo, bs.wi, bs.ns, hit.ng);
+    }
     // Russian roulette with its own number: survive with the ratio of the
     // new flux to the old (the albedo for a grey surface), so surviving
     // photons keep their flux and the estimate stays unbiased.

@@ -21,8 +21,8 @@ double light_pdf_solid_angle(double pdf_area, double distance2, double cos_light
 
 // Next-event estimation at a diffuse hit: one point on the emitters, its
 // contribution weighted against BSDF sampling by the power heuristic.
-Rgb estimate_direct(const RenderContext& ctx, const Hit& hit, const Material& m, const Vec3& wo, Rng& rng,
-                    PathTracerStats* stats) {
+Rgb estimate_direct(const RenderContext& ctx, const Hit& hit, const Vec3& ns, const Material& m, const Vec3& wo,
+                    Rng& rng, PathTracerStats* stats) {
   double u_pick = rng.uniform_double();
   Real u1 = rng.uniform(), u2 = rng.uniform();
   EmitterPoint light = sample_emitter_point(ctx.scene, ctx.emitters, u_pick, u1, u2);
@@ -30,9 +30,10 @@ Rgb estimate_direct(const RenderContext& ctx, const Hit& hit, const Material& m,
   Real dist2 = length_squared(to_light);
   if (!(dist2 > 0)) return Rgb();
   Vec3 wi = to_light / std::sqrt(dist2);
-  Vec3 n = face_forward(hit.ng, wo);
-  Real cos_surface = dot(wi, n);
-  if (cos_surface <= 0) return Rgb();  // the light is behind this side of the surface
+  // The shading cosine, 0 when the light is behind wo's side of the surface
+  // (by ng) or below the shading horizon (render/bsdf.h).
+  double cos_surface = diffuse_cosine(hit.ng, ns, wo, wi);
+  if (cos_surface <= 0) return Rgb();
   const Material& light_material = ctx.scene.material(light.hit.triangle);
   Rgb Le = emitted_radiance(light_material, light.hit.ng, -wi);
   if (Le.is_black()) return Rgb();
@@ -40,9 +41,9 @@ Rgb estimate_direct(const RenderContext& ctx, const Hit& hit, const Material& m,
   if (!(pdf_light > 0)) return Rgb();
   ++stats->shadow_rays;
   if (ctx.bvh.occluded(spawn_ray_to(hit, light.hit.p, light.hit.p_error, light.hit.ng))) return Rgb();
-  double pdf_bsdf = cosine_hemisphere_pdf(cos_surface);
+  double pdf_bsdf = cosine_hemisphere_pdf(Real(cos_surface));
   double weight = power_heuristic(pdf_light, pdf_bsdf);
-  return diffuse_brdf(m) * Le * (double(cos_surface) * weight / pdf_light);
+  return diffuse_brdf(m) * Le * (cos_surface * weight / pdf_light);
 }
 
 }  // namespace
@@ -57,6 +58,7 @@ Rgb path_radiance(const RenderContext& ctx, Ray ray, const PathTracerSettings& s
     if (!ctx.bvh.intersect(ray, &hit)) break;
     const Material& m = ctx.scene.material(hit.triangle);
     Vec3 wo = -ray.d;
+    Vec3 ns = ctx.scene.shading_normal(hit);
 
     // Emission reached by this segment; after a diffuse bounce it is the
     // BSDF-sampling half of MIS, weighted against light sampling.
@@ -72,11 +74,11 @@ Rgb path_radiance(const RenderContext& ctx, Ray ray, const PathTracerSettings& s
     }
     if (bounces == settings.max_depth) break;
 
-    if (!m.is_specular()) L += throughput * estimate_direct(ctx, hit, m, wo, rng, stats);
+    if (!m.is_specular()) L += throughput * estimate_direct(ctx, hit, ns, m, wo, rng, stats);
 
     Real u_lobe = rng.uniform(), u1 = rng.uniform(), u2 = rng.uniform();
     BsdfSample bs;
-    if (!sample_bsdf(m, hit.ng, wo, u_lobe, u1, u2, TransportMode::Radiance, &bs)) break;
+    if (!sample_bsdf(m, hit.ng, ns, wo, u_lobe, u1, u2, TransportMode::Radiance, &bs)) break;
     throughput *= bs.weight;
     after_specular = bs.specular;
     last_bsdf_pdf = bs.pdf;
