@@ -290,7 +290,8 @@ void add_primitive(SceneBuilder& b, const tinygltf::Primitive& primitive, const 
       b.scene.vertex_normals.push_back(vn);
     }
   }
-  if (!normals.empty()) b.scene.meshes_with_normals.push_back(name);
+  if (!normals.empty())
+    b.scene.meshes_with_normals.push_back(name + ", " + plural(corners.size() / 3, "triangle", "triangles"));
 }
 
 void add_mesh(SceneBuilder& b, int node_index, const Affine& world) {
