@@ -118,7 +118,7 @@ TEST(MetropolisMethods, VisibilityRadiusBelowInitialRadiusIsRefused) {
 
 TEST(MetropolisMethods, ChainPassRefusesGatherRadiiBeyondTheVisibilityRadius) {
   MetropolisShooter shooter(cornell().ctx, PhotonShooting::rapt, MetropolisSettings{}, 8, 1);
-  std::vector<HitPoint> hps = {HitPoint{Vec3(0.2f, 0, 0.2f), Vec3(0, 1, 0), Vec3(0, 1, 0), Rgb(1.0), 0, 0}};
+  std::vector<HitPoint> hps = {HitPoint{Vec3(0.2f, 0, 0.2f), Vec3(0, 1, 0), Rgb(1.0), 0, 0}};
   std::vector<Real> radii = {Real(0.05)};
   HitPointKdTree tree({hps[0].p}, radii);
   PhotonSums sums;

@@ -11,8 +11,8 @@ namespace {
 struct TwoHitPoints {
   // Two hit points on the floor (normal +y) at x = 0 and x = 1, gather
   // radius 0.1, in pixels 0 and 3 with m = 0.2 and 0.7.
-  std::vector<HitPoint> hps = {HitPoint{Vec3(0, 0, 0), Vec3(0, 1, 0), Vec3(0, 1, 0), Rgb(1.0), 0, 0},
-                               HitPoint{Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 1, 0), Rgb(1.0), 0, 3}};
+  std::vector<HitPoint> hps = {HitPoint{Vec3(0, 0, 0), Vec3(0, 1, 0), Rgb(1.0), 0, 0},
+                               HitPoint{Vec3(1, 0, 0), Vec3(0, 1, 0), Rgb(1.0), 0, 3}};
   HitPointKdTree tree{{hps[0].p, hps[1].p}, {Real(0.1), Real(0.1)}};
   std::vector<double> m = {0.2, 0.0, 0.0, 0.7};
 };

@@ -22,13 +22,13 @@ using testing::rectangle_view_factor;
 TEST(PhotonGather, CountsPhotonsFromTheFrontOnlyWithEq5Weight) {
   Scene scene;
   testing::add_material(scene, diffuse(0.5));
-  std::vector<HitPoint> hps = {HitPoint{Vec3(0, 0, 0), Vec3(0, 1, 0), Vec3(0, 1, 0), Rgb(2.0, 1.0, 0.5), 0, 0}};
+  std::vector<HitPoint> hps = {HitPoint{Vec3(0, 0, 0), Vec3(0, 1, 0), Rgb(2.0, 1.0, 0.5), 0, 0}};
   HitPointKdTree tree({hps[0].p}, {Real(0.1)});
   PhotonSums sums;
   sums.reset(1);
   PhotonPath path;
   path.deposits = {PhotonDeposit{Vec3(0.05f, 0, 0), Vec3(0, -1, 0), Rgb(10.0)},   // from behind
-                   PhotonDeposit{Vec3(0.2f, 0, 0), Vec3(0, 1, 0), Vec3(0, 1, 0), Rgb(10.0)},    // outside the radius
+                   PhotonDeposit{Vec3(0.2f, 0, 0), Vec3(0, 1, 0), Rgb(10.0)},    // outside the radius
                    PhotonDeposit{Vec3(0, 0, 0.1f), Vec3(0.6f, 0.8f, 0), Rgb(10.0)}};  // on the radius, from the front
   size_t counted = record_photon_path(path, 0.25, hps, tree, scene, &sums);
   EXPECT_EQ(counted, 1u);

@@ -12,8 +12,7 @@ namespace ps {
 
 struct HitPoint {
   Vec3 p;            // x_i, world position
-  Vec3 n;            // unit geometric normal turned to the eye's side: the gather's facing test
-  Vec3 ns;           // unit shading normal turned to n's side: the cosine of Eq. (3)'s f_r (notes/design.md)
+  Vec3 n;            // unit geometric normal turned to the eye's side
   Rgb beta;          // eye-path throughput up to x_i (specular bounces, roulette)
   uint32_t material = 0;
   int32_t pixel = 0;  // y * width + x

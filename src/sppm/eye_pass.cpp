@@ -6,7 +6,6 @@
 #include "math/rng.h"
 #include "paper/importance_equations.h"
 #include "render/bsdf.h"
-#include "render/shading_correction.h"
 #include "util/json_writer.h"
 
 namespace ps {
@@ -43,10 +42,10 @@ EyePass trace_eye_pass(const RenderContext& ctx, uint64_t seed, int64_t iteratio
         pass.emission[pixel] += beta * emitted_radiance(m, hit.ng, wo);
         if (!m.is_specular()) {
           pass.hit_point_of_pixel[pixel] = int32_t(pass.hit_points.size());
-          // n_g decides which photons face the hit point, n_s weighs them (photon_gather.h).
-          OrientedNormals o = orient_normals(hit.ng, ns, wo);
-          pass.hit_points.push_back(
-              HitPoint{hit.p, o.ng, o.ns, beta, ctx.scene.material_of[size_t(hit.triangle)], int32_t(pixel)});
+          // n_g: the gather's facing test (photon_gather.h); the shading
+          // cosine comes with each photon, from where it landed (photon_path.h).
+          pass.hit_points.push_back(HitPoint{hit.p, face_forward(hit.ng, wo), beta, ctx.scene.material_of[size_t(hit.triangle)],
+                                             int32_t(pixel)});
           break;
         }
         if (bounce == max_depth) break;

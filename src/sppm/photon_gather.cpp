@@ -2,7 +2,6 @@
 
 #include "paper/sppm_equations.h"
 #include "render/bsdf.h"
-#include "render/shading_correction.h"
 
 namespace ps {
 
@@ -12,12 +11,11 @@ size_t record_photon_path(const PhotonPath& path, double inv_F, const std::vecto
   for (const PhotonDeposit& d : path.deposits) {
     tree.for_each_containing(d.p, [&](uint32_t j) {
       const HitPoint& hp = hit_points[j];
-      if (dot(d.wi, hp.n) <= 0) return;  // from behind the hit point's surface (n_g)
+      if (dot(d.wi, hp.n) <= 0) return;  // from behind the hit point's surface
       const Material& m = scene.materials[hp.material];
       sums->M[j] += 1;
-      // f_r with the shading cosine per geometric cosine (1 where flat)
-      Rgb f_r = diffuse_brdf(m) * shading_cosine_ratio(d.wi, hp.ns, hp.n);
-      sums->phi[j] += hp.beta * photon_flux_contribution(f_r, d.flux, inv_F);  // Eq. (5)
+      // f_r times the photon's shading cosine per geometric cosine (1 where flat)
+      sums->phi[j] += hp.beta * photon_flux_contribution(diffuse_brdf(m) * d.shading, d.flux, inv_F);  // Eq. (5)
       ++counted;
     });
   }

@@ -1,11 +1,12 @@
 // Recording a photon path's contribution (Eq. (3)/(5)): every deposit adds
 // to each hit point whose shared disc holds it, M_i by one and phi_i by
 // beta * f_r * phi_p / F(P). A photon arriving from behind a hit point's
-// surface (w_p on the other side of its geometric normal n_g) is neither
-// counted nor weighed there: it would shrink the radius while adding no
-// light. With shading normals f_r is weighed by max(0, w_p . n_s) /
-// (w_p . n_g) (render/shading_correction.h): a photon from above n_g but
-// below the shading horizon counts in M_i and adds nothing to phi_i.
+// surface (w_p on the other side of its geometric normal, HitPoint::n) is
+// neither counted nor weighed there: it would shrink the radius while
+// adding no light. With shading normals f_r is multiplied by the photon's
+// own PhotonDeposit::shading, from the normals where it landed (a photon
+// near a hit point may lie on a neighbouring facet, whose geometric
+// cosine is the one its density follows).
 #pragma once
 
 #include <vector>

@@ -35,12 +35,15 @@ void trace_photon_path(const RenderContext& ctx, const Real* u, int max_depth, P
     if (!ctx.bvh.intersect(ray, &hit)) return;
     const Material& m = ctx.scene.material(hit.triangle);
     Vec3 wo = -ray.d;
-    if (!m.is_specular()) path->deposits.push_back(PhotonDeposit{hit.p, wo, flux});
+    Vec3 ns = ctx.scene.shading_normal(hit);
+    if (!m.is_specular()) {
+      OrientedNormals o = orient_normals(hit.ng, ns, wo);
+      path->deposits.push_back(PhotonDeposit{hit.p, wo, flux, shading_cosine_ratio(wo, o.ns, o.ng)});
+    }
     if (k + 1 == max_depth) return;
 
     const Real* v = u + 5 + 4 * k;
     BsdfSample bs;
-    Vec3 ns = ctx.scene.shading_normal(hit);
     if (!ctx.photon_adjoint_correction && !m.is_specular()) {
       // Test-only: the photon scattered as an eye path would be (render_context.h).
       if (!sample_bsdf(m, hit.ng, ns, wo, v[0], v[1], v[2], TransportMode::Radiance, &bs)) return;

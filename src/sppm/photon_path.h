@@ -14,6 +14,12 @@
 // first hit included (direct light is carried by photons, so the eye pass
 // adds only emission). The visibility U(p) of the next issue uses the same
 // deposits.
+//
+// Shading normals (notes/equations.md, "Shading normals: the adjoint
+// correction"): at every scattering the flux is multiplied by Veach's
+// adjoint correction |w_o . n_s| |w_i . n_g| / (|w_o . n_g| |w_i . n_s|);
+// RenderContext::photon_adjoint_correction = false (tests only) scatters
+// the photon as an eye path instead, without it.
 #pragma once
 
 #include <cstdint>
@@ -28,6 +34,10 @@ struct PhotonDeposit {
   Vec3 p;        // x_p, where the photon landed
   Vec3 wi;       // w_p, unit direction back towards where it came from
   Rgb flux;      // phi_p(x_p, w_p), before the path weight 1/F(P)
+  // max(0, w_p . n_s) / (w_p . n_g) at x_p, the normals turned to w_p's side
+  // (render/shading_correction.h): photons come per geometric area, the BSDF
+  // weighs light by the shading cosine. 1 on a flat triangle.
+  double shading = 1.0;
 };
 
 struct PhotonPath {
