@@ -356,6 +356,27 @@ TEST(ShadingNormalsReader, SparseNormalAccessor) {
   EXPECT_EQ(s.vertex_normals[0].n[2], Vec3(0, 0, 1));
 }
 
+// The generator writes NORMAL for the Cornell scene's glass ball (its
+// vertices' directions from the centre) and for nothing else.
+TEST(ShadingNormalsReader, CornellGlassBallIsSmoothTheRestFlat) {
+  Scene s = read_gltf(testing::source_path("scenes/cornell.gltf"));
+  ASSERT_EQ(s.vertex_normals.size(), s.triangles.size());
+  ASSERT_EQ(s.meshes_with_normals.size(), 1u);
+  size_t smooth = 0;
+  for (size_t t = 0; t < s.triangles.size(); ++t) {
+    bool glass = s.material(int32_t(t)).kind == MaterialKind::Glass;
+    EXPECT_EQ(!s.vertex_normals[t].flat(), glass) << "triangle " << t;
+    smooth += s.vertex_normals[t].flat() ? 0 : 1;
+    if (!glass) continue;
+    const Vec3 centre(0.42f, 0.091f, 0.11f);  // scenes/generate_scenes.cpp
+    for (int k = 0; k < 3; ++k) {
+      Vec3 radial = normalize(s.triangles[t].p[size_t(k)] - centre);
+      EXPECT_GT(dot(radial, s.vertex_normals[t].n[size_t(k)]), 0.9999f);
+    }
+  }
+  EXPECT_EQ(smooth, 320u);
+}
+
 // Renders ----------------------------------------------------------------------
 
 // A floor and a lamp written twice: without NORMAL and with NORMAL equal to
