@@ -181,45 +181,46 @@ void check_accessor_exists(const tinygltf::Model& model, int index, const std::s
     throw gltf_error(path, accessor_name(index) + " does not exist");
 }
 
+// Elements of a VEC3 FLOAT accessor holding `attribute` ("POSITION" or
+// "NORMAL"), unchecked values.
+std::vector<Vec3> read_float_vec3(const tinygltf::Model& model, int accessor, const std::string& path,
+                                  const std::string& attribute, const std::string& plural) {
+  check_accessor_exists(model, accessor, path);
+  const tinygltf::Accessor& a = model.accessors[size_t(accessor)];
+  if (a.type != TINYGLTF_TYPE_VEC3 || a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+    throw gltf_error(path, accessor_name(accessor) + " (" + attribute + ") is " + type_name(a.type) + " of " +
+                               component_type_name(a.componentType) + "; " + plural + " must be VEC3 of FLOAT");
+  constexpr size_t kElementSize = 12;
+  std::vector<unsigned char> bytes = read_elements(model, accessor, kElementSize, path);
+  std::vector<Vec3> values(a.count);
+  for (size_t i = 0; i < a.count; ++i) {
+    const unsigned char* e = &bytes[i * kElementSize];
+    values[i] = Vec3(read_float_le(e), read_float_le(e + 4), read_float_le(e + 8));
+  }
+  return values;
+}
+
 }  // namespace
 
 std::vector<Vec3> read_positions(const tinygltf::Model& model, int accessor,
                                  const std::string& path) {
-  check_accessor_exists(model, accessor, path);
-  const tinygltf::Accessor& a = model.accessors[size_t(accessor)];
-  if (a.type != TINYGLTF_TYPE_VEC3 || a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
-    throw gltf_error(path, accessor_name(accessor) + " (POSITION) is " + type_name(a.type) + " of " +
-                               component_type_name(a.componentType) +
-                               "; positions must be VEC3 of FLOAT");
-  constexpr size_t kElementSize = 12;
-  std::vector<unsigned char> bytes = read_elements(model, accessor, kElementSize, path);
-  std::vector<Vec3> positions(a.count);
-  for (size_t i = 0; i < a.count; ++i) {
-    const unsigned char* e = &bytes[i * kElementSize];
-    Vec3 p(read_float_le(e), read_float_le(e + 4), read_float_le(e + 8));
+  std::vector<Vec3> positions = read_float_vec3(model, accessor, path, "POSITION", "positions");
+  for (size_t i = 0; i < positions.size(); ++i) {
+    const Vec3& p = positions[i];
     if (!is_finite(p)) {
       std::ostringstream s;
       s << accessor_name(accessor) << ", element " << i << ": position (" << p.x << ", " << p.y
         << ", " << p.z << ") is not finite";
       throw gltf_error(path, s.str());
     }
-    positions[i] = p;
   }
   return positions;
 }
 
 std::vector<Vec3> read_normals(const tinygltf::Model& model, int accessor, const std::string& path) {
-  check_accessor_exists(model, accessor, path);
-  const tinygltf::Accessor& a = model.accessors[size_t(accessor)];
-  if (a.type != TINYGLTF_TYPE_VEC3 || a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
-    throw gltf_error(path, accessor_name(accessor) + " (NORMAL) is " + type_name(a.type) + " of " +
-                               component_type_name(a.componentType) + "; normals must be VEC3 of FLOAT");
-  constexpr size_t kElementSize = 12;
-  std::vector<unsigned char> bytes = read_elements(model, accessor, kElementSize, path);
-  std::vector<Vec3> normals(a.count);
-  for (size_t i = 0; i < a.count; ++i) {
-    const unsigned char* e = &bytes[i * kElementSize];
-    Vec3 n(read_float_le(e), read_float_le(e + 4), read_float_le(e + 8));
+  std::vector<Vec3> normals = read_float_vec3(model, accessor, path, "NORMAL", "normals");
+  for (size_t i = 0; i < normals.size(); ++i) {
+    const Vec3 n = normals[i];
     double len = std::sqrt(double(n.x) * n.x + double(n.y) * n.y + double(n.z) * n.z);
     if (!is_finite(n) || !(len > 0)) {
       std::ostringstream s;
