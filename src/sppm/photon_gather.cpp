@@ -14,7 +14,8 @@ size_t record_photon_path(const PhotonPath& path, double inv_F, const std::vecto
       if (dot(d.wi, hp.n) <= 0) return;  // from behind the hit point's surface
       const Material& m = scene.materials[hp.material];
       sums->M[j] += 1;
-      sums->phi[j] += hp.beta * photon_flux_contribution(diffuse_brdf(m), d.flux, inv_F);  // Eq. (5)
+      // f_r times the photon's shading cosine per geometric cosine (1 where flat)
+      sums->phi[j] += hp.beta * photon_flux_contribution(diffuse_brdf(m) * d.shading, d.flux, inv_F);  // Eq. (5)
       ++counted;
     });
   }
