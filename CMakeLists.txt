@@ -83,3 +83,11 @@ foreach(bench_source ${PHOTONSHOOT_BENCHES})
   target_link_libraries(${bench_name} PRIVATE photonshoot_core)
   target_compile_definitions(${bench_name} PRIVATE PHOTONSHOOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endforeach()
+# Issue 13's comparison with Embree 3, only where Debian's libembree-dev is
+# installed, and only on request (make bench builds it): never part of the
+# build or of make test.
+find_package(embree 3 QUIET)
+if(embree_FOUND)
+  add_executable(bench_embree EXCLUDE_FROM_ALL tests/bench/embree/bench_embree.cpp)
+  target_link_libraries(bench_embree PRIVATE photonshoot_core embree)
+endif()

@@ -304,10 +304,11 @@ TEST(Bvh, TreeIsWellFormed) {
         EXPECT_TRUE(contains(box));
       }
     } else {
-      ASSERT_LT(n.offset, tree.nodes.size());
-      EXPECT_GT(n.offset, i + 1);
-      EXPECT_TRUE(contains(tree.nodes[i + 1].bounds));
+      // The two children side by side, after their parent.
+      ASSERT_LT(n.offset + 1, tree.nodes.size());
+      EXPECT_GT(n.offset, i);
       EXPECT_TRUE(contains(tree.nodes[n.offset].bounds));
+      EXPECT_TRUE(contains(tree.nodes[n.offset + 1].bounds));
     }
   }
   for (int count : seen) EXPECT_EQ(count, 1);

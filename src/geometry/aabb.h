@@ -61,8 +61,10 @@ constexpr Real kSlabFarScale = 1 + 2 * gamma(3);
 // A zero direction component gives 0 * inf = NaN when the origin lies on
 // the slab's plane; std::max(t0, x) and std::min(t1, x) keep t0 / t1 when x
 // is NaN, so such a slab leaves the interval unchanged (it does not
-// constrain the ray), which is the conservative answer.
-inline bool slab_test(const Aabb& b, const SlabRay& r, Real tmin, Real tmax) {
+// constrain the ray), which is the conservative answer. *entry receives
+// the start of that intersection, max(tmin, the near slab distances): the
+// BVH visits the nearer of two children first by it.
+inline bool slab_test(const Aabb& b, const SlabRay& r, Real tmin, Real tmax, Real* entry) {
   const Vec3& near_x = b.corner[r.is_neg[0]];
   const Vec3& far_x = b.corner[1 - r.is_neg[0]];
   const Vec3& near_y = b.corner[r.is_neg[1]];
@@ -76,7 +78,13 @@ inline bool slab_test(const Aabb& b, const SlabRay& r, Real tmin, Real tmax) {
   t1 = std::min(t1, (far_x.x - r.o.x) * r.inv_d.x * kSlabFarScale);
   t1 = std::min(t1, (far_y.y - r.o.y) * r.inv_d.y * kSlabFarScale);
   t1 = std::min(t1, (far_z.z - r.o.z) * r.inv_d.z * kSlabFarScale);
+  *entry = t0;
   return t0 <= t1;
+}
+
+inline bool slab_test(const Aabb& b, const SlabRay& r, Real tmin, Real tmax) {
+  Real entry;
+  return slab_test(b, r, tmin, tmax, &entry);
 }
 
 }  // namespace ps

@@ -38,34 +38,54 @@ bool closer(const TriangleHit& h, int32_t number, const TriangleHit& best, int32
 }
 
 // Visits the leaves whose boxes the ray's [tmin, tmax] overlaps, nearer
-// child first; `tmax` may shrink during the walk (it is re-read at every
-// node). visit_leaf(first, count) returns true to stop.
+// box first; `tmax` may shrink during the walk (it is re-read at every
+// step). visit_leaf(first, count) returns true to stop. Both children's
+// boxes are tested at their parent (they lie side by side); of two hit
+// boxes the one the ray enters first is walked first and the other is
+// deferred with its entry distance, which is compared again with the then
+// current tmax when it is taken up: the same test as a slab test at that
+// time, since the box's exit already passed.
 template <class VisitLeaf>
 void traverse(const std::vector<BvhNode>& nodes, const Ray& ray, const Real& tmax, VisitLeaf visit_leaf) {
   if (nodes.empty()) return;
   SlabRay slab(ray);
   Real prune_tmin = ray.tmin - std::abs(ray.tmin) * kPruneMargin;
-  uint32_t stack[kBvhStackSize];
+  auto prune_tmax = [&tmax] { return tmax + tmax * kPruneMargin; };
+  struct Deferred {
+    uint32_t node;
+    Real entry;
+  };
+  Deferred stack[kBvhStackSize];
   int size = 0;
+  Real entry;
+  if (!slab_test(nodes[0].bounds, slab, prune_tmin, prune_tmax(), &entry)) return;
   uint32_t current = 0;
   for (;;) {
     const BvhNode& node = nodes[current];
-    if (slab_test(node.bounds, slab, prune_tmin, tmax + tmax * kPruneMargin)) {
-      if (node.count == 0) {
-        // Near child first: on a negative direction the second (upper) child is nearer.
-        bool second_first = slab.is_neg[node.axis] != 0;
-        uint32_t later = second_first ? current + 1 : node.offset;
-        // The deferred child is far away in memory for large scenes: start
-        // loading it now, while the nearer subtree is walked (GCC/Clang).
-        __builtin_prefetch(&nodes[later]);
-        stack[size++] = later;
-        current = second_first ? node.offset : current + 1;
+    if (node.count == 0) {
+      uint32_t first = node.offset;
+      Real limit = prune_tmax(), entry0, entry1;
+      bool hit0 = slab_test(nodes[first].bounds, slab, prune_tmin, limit, &entry0);
+      bool hit1 = slab_test(nodes[first + 1].bounds, slab, prune_tmin, limit, &entry1);
+      if (hit0 && hit1) {
+        bool second_first = entry1 < entry0;
+        stack[size++] = second_first ? Deferred{first, entry0} : Deferred{first + 1, entry1};
+        current = second_first ? first + 1 : first;
         continue;
       }
-      if (visit_leaf(node.offset, node.count)) return;
+      if (hit0 || hit1) {
+        current = hit0 ? first : first + 1;
+        continue;
+      }
+    } else if (visit_leaf(node.offset, node.count)) {
+      return;
     }
-    if (size == 0) return;
-    current = stack[--size];
+    // Take up the deferred boxes the ray can still reach before tmax.
+    do {
+      if (size == 0) return;
+      --size;
+    } while (stack[size].entry > prune_tmax());
+    current = stack[size].node;
   }
 }
 
@@ -89,49 +109,74 @@ Bvh::Bvh(const std::vector<Triangle>& triangles, const std::vector<uint8_t>& deg
   nodes_ = std::move(tree.nodes);
   triangles_.reserve(tree.triangles.size());
   numbers_.reserve(tree.triangles.size());
+  normals_.reserve(tree.triangles.size());
   for (uint32_t number : tree.triangles) {
     triangles_.push_back(triangles[number]);
     numbers_.push_back(int32_t(number));
+    normals_.push_back(unit_normal(triangles[number]));
   }
 }
 
-bool Bvh::intersect(const Ray& ray, Hit* hit) const {
-  WatertightRay wr;
-  if (!make_watertight_ray(ray, &wr)) return false;
-  TriangleHit best;
+namespace {
+
+// The closest hit among the leaves, for rays with r.kz == kz.
+template <int kz>
+bool closest_hit(const std::vector<BvhNode>& nodes, const std::vector<Triangle>& triangles,
+                 const std::vector<int32_t>& numbers, const Ray& ray, const WatertightRay& wr, TriangleHit* best,
+                 uint32_t* best_index) {
   int32_t best_number = -1;
-  uint32_t best_index = 0;
   Real tmax = ray.tmax;
-  traverse(nodes_, ray, tmax, [&](uint32_t first, uint32_t count) {
+  traverse(nodes, ray, tmax, [&](uint32_t first, uint32_t count) {
     for (uint32_t i = first; i < first + count; ++i) {
       TriangleHit h;
-      if (intersect_triangle(wr, ray.tmin, tmax, triangles_[i], &h) &&
-          closer(h, numbers_[i], best, best_number)) {
-        best = h;
-        best_number = numbers_[i];
-        best_index = i;
+      if (intersect_triangle_along<kz>(wr, ray.tmin, tmax, triangles[i], &h) &&
+          closer(h, numbers[i], *best, best_number)) {
+        *best = h;
+        best_number = numbers[i];
+        *best_index = i;
         tmax = h.t;
       }
     }
     return false;
   });
-  if (best_number < 0) return false;
-  fill_hit(triangles_[best_index], best_number, best, hit);
+  return best_number >= 0;
+}
+
+template <int kz>
+bool any_hit(const std::vector<BvhNode>& nodes, const std::vector<Triangle>& triangles, const Ray& ray,
+             const WatertightRay& wr) {
+  bool found = false;
+  traverse(nodes, ray, ray.tmax, [&](uint32_t first, uint32_t count) {
+    TriangleHit h;
+    for (uint32_t i = first; i < first + count; ++i) {
+      if (intersect_triangle_along<kz>(wr, ray.tmin, ray.tmax, triangles[i], &h)) return found = true;
+    }
+    return false;
+  });
+  return found;
+}
+
+}  // namespace
+
+bool Bvh::intersect(const Ray& ray, Hit* hit) const {
+  WatertightRay wr;
+  if (!make_watertight_ray(ray, &wr)) return false;
+  TriangleHit best;
+  uint32_t i = 0;
+  bool found = wr.kz == 0   ? closest_hit<0>(nodes_, triangles_, numbers_, ray, wr, &best, &i)
+               : wr.kz == 1 ? closest_hit<1>(nodes_, triangles_, numbers_, ray, wr, &best, &i)
+                            : closest_hit<2>(nodes_, triangles_, numbers_, ray, wr, &best, &i);
+  if (!found) return false;
+  fill_hit(triangles_[i], normals_[i], numbers_[i], best, hit);
   return true;
 }
 
 bool Bvh::occluded(const Ray& ray) const {
   WatertightRay wr;
   if (!make_watertight_ray(ray, &wr)) return false;
-  bool found = false;
-  traverse(nodes_, ray, ray.tmax, [&](uint32_t first, uint32_t count) {
-    TriangleHit h;
-    for (uint32_t i = first; i < first + count; ++i) {
-      if (intersect_triangle(wr, ray.tmin, ray.tmax, triangles_[i], &h)) return found = true;
-    }
-    return false;
-  });
-  return found;
+  return wr.kz == 0   ? any_hit<0>(nodes_, triangles_, ray, wr)
+         : wr.kz == 1 ? any_hit<1>(nodes_, triangles_, ray, wr)
+                      : any_hit<2>(nodes_, triangles_, ray, wr);
 }
 
 bool intersect_brute_force(const std::vector<Triangle>& triangles, const std::vector<uint8_t>& degenerate,

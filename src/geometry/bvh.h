@@ -45,6 +45,7 @@ class Bvh {
   std::vector<BvhNode> nodes_;
   std::vector<Triangle> triangles_;  // vertex positions in tree order
   std::vector<int32_t> numbers_;     // their triangle numbers
+  std::vector<Vec3> normals_;        // their unit_normal, computed once (fill_hit)
 };
 
 // The same queries by testing every triangle: the tests' independent check.

@@ -33,10 +33,9 @@ class Builder {
  public:
   Builder(std::vector<BuildItem>* items, std::vector<BvhNode>* nodes) : items_(*items), nodes_(*nodes) {}
 
-  // Builds the subtree over items [begin, end) and returns its node index.
-  uint32_t build(size_t begin, size_t end, int depth) {
-    uint32_t index = uint32_t(nodes_.size());
-    nodes_.emplace_back();
+  // Builds the subtree over items [begin, end) into node `index`; an
+  // interior node's two children take the next two free slots, side by side.
+  void build(size_t begin, size_t end, int depth, uint32_t index) {
     Aabb bounds, centroids;
     for (size_t i = begin; i < end; ++i) {
       bounds.grow(items_[i].bounds);
@@ -44,21 +43,19 @@ class Builder {
     }
     int axis = 0;
     size_t mid = choose_split(begin, end, bounds, centroids, depth, &axis);
+    nodes_[index].bounds = bounds;
     if (mid == end) {
-      BvhNode& leaf = nodes_[index];
-      leaf.bounds = bounds;
-      leaf.offset = uint32_t(begin);
-      leaf.count = uint16_t(end - begin);
-      return index;
+      nodes_[index].offset = uint32_t(begin);
+      nodes_[index].count = uint16_t(end - begin);
+      return;
     }
-    build(begin, mid, depth + 1);  // lands at index + 1: depth-first order
-    uint32_t second = build(mid, end, depth + 1);
-    BvhNode& node = nodes_[index];  // taken after the children: nodes_ may have grown
-    node.bounds = bounds;
-    node.offset = second;
-    node.count = 0;
-    node.axis = uint8_t(axis);
-    return index;
+    uint32_t first = uint32_t(nodes_.size());
+    nodes_.resize(nodes_.size() + 2);  // invalidates references into nodes_: indices only
+    nodes_[index].offset = first;
+    nodes_[index].count = 0;
+    nodes_[index].axis = uint8_t(axis);
+    build(begin, mid, depth + 1, first);
+    build(mid, end, depth + 1, first + 1);
   }
 
  private:
@@ -155,8 +152,9 @@ BvhTree build_bvh(const std::vector<Triangle>& triangles, const std::vector<uint
   }
   // A binary tree with leaves of at least one triangle has < 2n nodes.
   tree.nodes.reserve(2 * items.size());
+  tree.nodes.resize(1);
   Builder builder(&items, &tree.nodes);
-  builder.build(0, items.size(), 1);
+  builder.build(0, items.size(), 1, 0);
   tree.triangles.reserve(items.size());
   for (const BuildItem& item : items) tree.triangles.push_back(item.number);
   return tree;
@@ -172,8 +170,8 @@ int bvh_depth(const std::vector<BvhNode>& nodes) {
     deepest = std::max(deepest, depth);
     const BvhNode& node = nodes[index];
     if (node.count == 0) {
-      todo.push_back({index + 1, depth + 1});
       todo.push_back({node.offset, depth + 1});
+      todo.push_back({node.offset + 1, depth + 1});
     }
   }
   return deepest;

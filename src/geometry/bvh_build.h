@@ -1,6 +1,6 @@
 // Building the BVH's flat node array (pbrt-v3 section 4.3): binned SAH over
-// triangle centroids, then depth-first layout in which a node's first child
-// follows it and the second child is found by offset.
+// triangle centroids; the root is node 0 and the two children of an
+// interior node are stored side by side, at offset and offset + 1.
 #pragma once
 
 #include <cstdint>
@@ -14,9 +14,9 @@ namespace ps {
 // 32 bytes: two nodes per 64-byte cache line.
 struct BvhNode {
   Aabb bounds;
-  uint32_t offset = 0;  // leaf: first triangle (tree order); interior: index of the second child
+  uint32_t offset = 0;  // leaf: first triangle (tree order); interior: index of the first child (the second follows)
   uint16_t count = 0;   // triangles in a leaf; 0 marks an interior node
-  uint8_t axis = 0;     // interior: split axis; the ray's sign on it picks the nearer child
+  uint8_t axis = 0;     // interior: split axis (the first child holds the lower centroids)
   uint8_t unused = 0;
 };
 static_assert(sizeof(BvhNode) == 32, "BvhNode should stay 32 bytes");

@@ -36,6 +36,10 @@ Vec3 unit_normal(const Triangle& tri) {
 }
 
 void fill_hit(const Triangle& tri, int32_t number, const TriangleHit& th, Hit* hit) {
+  fill_hit(tri, unit_normal(tri), number, th, hit);
+}
+
+void fill_hit(const Triangle& tri, const Vec3& unit_ng, int32_t number, const TriangleHit& th, Hit* hit) {
   const Vec3 &p0 = tri.p[0], &p1 = tri.p[1], &p2 = tri.p[2];
   hit->t = th.t;
   hit->triangle = number;
@@ -45,7 +49,7 @@ void fill_hit(const Triangle& tri, int32_t number, const TriangleHit& th, Hit* h
   hit->p = th.b0 * p0 + th.b1 * p1 + th.b2 * p2;
   // Error of the barycentric interpolation (pbrt-v3 section 3.9.4).
   hit->p_error = gamma(7) * (abs(th.b0 * p0) + abs(th.b1 * p1) + abs(th.b2 * p2));
-  hit->ng = unit_normal(tri);
+  hit->ng = unit_ng;
 }
 
 }  // namespace ps

@@ -50,17 +50,23 @@ bool has_unit_normal(const Triangle& tri);
 // Unit geometric normal, front side by winding; requires has_unit_normal.
 Vec3 unit_normal(const Triangle& tri);
 
-// The hit of the ray on the triangle with tmin <= t <= tmax, if any.
+// The hit of the ray on the triangle with tmin <= t <= tmax, if any, for
+// a ray whose largest direction component is on axis kz (r.kz == kz): the
+// permutation is a template parameter so that every coordinate is picked
+// at compile time; intersect_triangle below picks kz at run time.
 // Inline: it is the innermost loop of every traversal.
-inline bool intersect_triangle(const WatertightRay& r, Real tmin, Real tmax, const Triangle& tri,
-                               TriangleHit* hit) {
+template <int kz>
+inline bool intersect_triangle_along(const WatertightRay& r, Real tmin, Real tmax, const Triangle& tri,
+                                     TriangleHit* hit) {
+  constexpr int kx = kz == 2 ? 0 : kz + 1;  // as make_watertight_ray
+  constexpr int ky = kx == 2 ? 0 : kx + 1;
   // Vertices relative to the ray origin, permuted; x and y sheared now, z
   // only once the edge tests have passed (Woop et al. Sec. 3).
   Vec3 a = tri.p[0] - r.o, b = tri.p[1] - r.o, c = tri.p[2] - r.o;
-  Real az = a[r.kz], bz = b[r.kz], cz = c[r.kz];
-  Real ax = a[r.kx] + r.sx * az, ay = a[r.ky] + r.sy * az;
-  Real bx = b[r.kx] + r.sx * bz, by = b[r.ky] + r.sy * bz;
-  Real cx = c[r.kx] + r.sx * cz, cy = c[r.ky] + r.sy * cz;
+  Real az = a[kz], bz = b[kz], cz = c[kz];
+  Real ax = a[kx] + r.sx * az, ay = a[ky] + r.sy * az;
+  Real bx = b[kx] + r.sx * bz, by = b[ky] + r.sy * bz;
+  Real cx = c[kx] + r.sx * cz, cy = c[ky] + r.sy * cz;
 
   // Edge functions: e0 for edge b-c, e1 for c-a, e2 for a-b (the weights of a, b, c).
   Real e0 = bx * cy - by * cx;
@@ -110,8 +116,20 @@ inline bool intersect_triangle(const WatertightRay& r, Real tmin, Real tmax, con
   return true;
 }
 
+inline bool intersect_triangle(const WatertightRay& r, Real tmin, Real tmax, const Triangle& tri,
+                               TriangleHit* hit) {
+  switch (r.kz) {
+    case 0: return intersect_triangle_along<0>(r, tmin, tmax, tri, hit);
+    case 1: return intersect_triangle_along<1>(r, tmin, tmax, tri, hit);
+    default: return intersect_triangle_along<2>(r, tmin, tmax, tri, hit);
+  }
+}
+
 // Position, error bound and normal of a hit on triangle `number`, shared
 // by the BVH and the brute-force queries so that both fill the same bits.
 void fill_hit(const Triangle& tri, int32_t number, const TriangleHit& th, Hit* hit);
+// The same with the triangle's unit_normal computed beforehand (the BVH
+// keeps one per triangle): the same bits.
+void fill_hit(const Triangle& tri, const Vec3& unit_ng, int32_t number, const TriangleHit& th, Hit* hit);
 
 }  // namespace ps

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # make bench: every benchmark, figures printed, nothing asserted.
-#   1. ray tracing: Mrays/s on 1M rays (half camera rays, half cosine rays
-#      leaving random surface points), median of 5 runs, per scene and on a
-#      Cornell subdivided to about 100K triangles (358 x 256 = 91,648);
+#   1. ray tracing: Mrays per CPU second on 1M rays (half camera rays, half
+#      cosine rays leaving random surface points), median of 5 runs, per
+#      scene and on a Cornell split to 358 x 19^2 = 129,238 triangles (issue
+#      13's 130,698-triangle Cornell); beside each, Embree 3 on the same rays
+#      (bench_embree) when Debian's libembree-dev is installed, and the ratio;
 #   2. SPPM at the paper's resolutions and photons per pass, per method:
 #      ups (4 passes), rapt (4 passes), ours (10 UPS passes + 4 chain passes).
 #      The paper's Table 1 (visible shares, UPS / RAPT / ours):
@@ -10,11 +12,22 @@
 set -euo pipefail
 build=${1:-build}
 cd "$(dirname "$0")/../.."
-echo "== ray tracing (bench_trace, median of 5 runs of 1M rays)"
-for scene in door darkroom cornell; do
-  "$build/bench_trace" "scenes/$scene.gltf" --rays 1000000 --runs 5
+echo "== ray tracing (bench_trace, median of 5 runs of 1M rays, per CPU second)"
+embree=0
+if cmake --build "$build" --target bench_embree >/dev/null 2>&1; then embree=1; fi
+median() { sed -n 's/.*mrays_per_s_median=\([0-9.]*\).*/\1/p'; }
+for args in "scenes/door.gltf" "scenes/darkroom.gltf" "scenes/cornell.gltf" "scenes/cornell.gltf --split 19"; do
+  # shellcheck disable=SC2086 # args holds a scene and its options
+  ours=$("$build/bench_trace" $args --rays 1000000 --runs 5)
+  echo "$ours"
+  if [ "$embree" = 1 ]; then
+    # shellcheck disable=SC2086
+    theirs=$("$build/bench_embree" $args --rays 1000000 --runs 5)
+    echo "  embree: $theirs"
+    echo "  ratio bvh/embree: $(awk -v a="$(echo "$ours" | median)" -v b="$(echo "$theirs" | median)" 'BEGIN { if (b > 0) printf "%.3f", a / b; else print "n/a" }')"
+  fi
 done
-"$build/bench_trace" scenes/cornell.gltf --rays 1000000 --runs 5 --subdivide-to 90000
+[ "$embree" = 1 ] || echo "  (no Embree comparison: Debian's libembree-dev is not installed)"
 echo "== SPPM per method (bench_sppm)"
 echo "   the paper's Table 1, visible shares UPS / RAPT / ours: Door 1.5 / 36.4 / 43.7 %,"
 echo "   Dark Room 23.6 / 61.9 / 71.2 %, Cornell 72.1 / 84.7 / 83.2 % (notes/results.md: two definitions)"
