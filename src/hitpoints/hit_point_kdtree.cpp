@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 // Why pruning never loses a point that in_ball() accepts: for p inside a
 // node's bounds, the clamped point c = min(max(q, lo), hi) lies, per axis,
@@ -37,55 +36,62 @@ void HitPointKdTree::build(const std::vector<Vec3>& positions, const std::vector
   // A tree of n points with leaves of >= kLeafSize / 2 points has fewer
   // than 4n / kLeafSize + 1 nodes.
   nodes_.reserve(4 * positions.size() / kLeafSize + 1);
-  points_.reserve(positions.size());
-  std::vector<uint32_t> order(positions.size());
-  std::iota(order.begin(), order.end(), 0u);
-  build_node(0, uint32_t(order.size()), order, positions, radii);
+  // The points are partitioned in place, in points_ itself: a subtree's
+  // points are one contiguous range at every stage of the build.
+  points_.resize(positions.size());
+  for (size_t j = 0; j < positions.size(); ++j) points_[j] = {positions[j], radii[j], uint32_t(j)};
+  build_node(0, uint32_t(points_.size()));
 }
 
-uint32_t HitPointKdTree::build_node(uint32_t begin, uint32_t end, std::vector<uint32_t>& order,
-                                    const std::vector<Vec3>& positions,
-                                    const std::vector<Real>& radii) {
+namespace {
+
+// The strict total order of the median split on one axis: by coordinate,
+// equal coordinates by hit point number, so each half is one definite set.
+template <typename Point>
+struct AxisOrder {
+  Real Vec3::*coordinate;
+  bool operator()(const Point& a, const Point& b) const {
+    Real pa = a.p.*coordinate, pb = b.p.*coordinate;
+    return pa < pb || (pa == pb && a.index < b.index);
+  }
+};
+
+constexpr Real Vec3::*kCoordinates[3] = {&Vec3::x, &Vec3::y, &Vec3::z};
+
+}  // namespace
+
+uint32_t HitPointKdTree::build_node(uint32_t begin, uint32_t end) {
   uint32_t n = uint32_t(nodes_.size());
   nodes_.emplace_back();
-  Vec3 lo = positions[order[begin]], hi = lo;
-  for (uint32_t k = begin + 1; k < end; ++k) {
-    lo = min(lo, positions[order[k]]);
-    hi = max(hi, positions[order[k]]);
+  auto first_point = points_.begin() + begin, last_point = points_.begin() + end;
+  Vec3 lo = first_point->p, hi = lo;
+  Real r_max = 0;
+  for (auto it = first_point; it != last_point; ++it) {
+    lo = min(lo, it->p);
+    hi = max(hi, it->p);
+    r_max = std::max(r_max, it->r);
   }
   nodes_[n].lo = lo;
   nodes_[n].hi = hi;
+  nodes_[n].r_max = r_max;
 
   if (end - begin <= kLeafSize) {
     // Points in hit point order, so the visiting order depends on the
     // input alone, not on how nth_element permuted them on the way.
-    std::sort(order.begin() + begin, order.begin() + end);
-    Real r_max = 0;
-    nodes_[n].offset = uint32_t(points_.size());
+    std::sort(first_point, last_point, [](const Point& a, const Point& b) { return a.index < b.index; });
+    nodes_[n].offset = begin;
     nodes_[n].count = end - begin;
-    for (uint32_t k = begin; k < end; ++k) {
-      uint32_t j = order[k];
-      points_.push_back({positions[j], radii[j], j});
-      r_max = std::max(r_max, radii[j]);
-    }
-    nodes_[n].r_max = r_max;
     return n;
   }
 
-  // Median on the widest axis; equal coordinates are ordered by hit point
-  // number, a strict total order, so each half is one definite set.
-  int axis = max_dimension(hi - lo);
+  // Median on the widest axis.
   uint32_t mid = begin + (end - begin) / 2;
-  std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end,
-                   [&](uint32_t a, uint32_t b) {
-                     Real pa = positions[a][axis], pb = positions[b][axis];
-                     return pa < pb || (pa == pb && a < b);
-                   });
-  uint32_t first = build_node(begin, mid, order, positions, radii);
-  uint32_t second = build_node(mid, end, order, positions, radii);
+  std::nth_element(first_point, points_.begin() + mid, last_point,
+                   AxisOrder<Point>{kCoordinates[max_dimension(hi - lo)]});
+  build_node(begin, mid);
+  uint32_t second = build_node(mid, end);
   nodes_[n].offset = second;
   nodes_[n].count = 0;
-  nodes_[n].r_max = std::max(nodes_[first].r_max, nodes_[second].r_max);
   return n;
 }
 

@@ -142,8 +142,9 @@ class HitPointKdTree {
   template <typename Reach, typename Visit>
   bool traverse(const Vec3& q, const Reach& reach, Visit&& visit) const;
 
-  uint32_t build_node(uint32_t begin, uint32_t end, std::vector<uint32_t>& order,
-                      const std::vector<Vec3>& positions, const std::vector<Real>& radii);
+  // Builds the subtree over points_[begin, end) (reordering them) and
+  // returns its node index.
+  uint32_t build_node(uint32_t begin, uint32_t end);
 
   std::vector<Node> nodes_;
   std::vector<Point> points_;
