@@ -1,7 +1,10 @@
 // make bench: SPPM at the paper's settings (Section 5, Table 1), per photon
 // shooting method: seconds per iteration split by phase, photon paths per
 // second, the map-building time (ours), peak memory, and the visible
-// shares (which tell whether a scene sits in its intended regime).
+// shares (which tell whether a scene sits in its intended regime). For
+// ours, chain_step_ups_paths is a chain step's cost in UPS paths: a chain
+// pass makes as many steps as a UPS pass shoots paths, so it is the ratio
+// of their photon-pass seconds (issue 13, part 2).
 //   bench_sppm SCENE.gltf WIDTH HEIGHT PHOTONS ITERATIONS [ups|rapt|ours]
 // For ours, ITERATIONS counts the chain passes; the 10 UPS preprocessing
 // passes run before them.
@@ -52,7 +55,7 @@ int main(int argc, char** argv) {
         "scene=%s method=%s size=%dx%d photons_per_pass=%lld iterations=%lld s_per_iteration=%.3f eye_s=%.3f "
         "kdtree_s=%.3f ups_pass_photon_s=%.3f chain_pass_photon_s=%.3f map_s=%.3f photon_paths_per_s=%.0f "
         "peak_mib=%.1f ups_visible_share=%.4f ups_visible_share_rvis=%.4f chain_recorded_visible_share=%.4f chain_candidates_visible_share_rvis=%.4f "
-        "R0=%.5g\n",
+        "R0=%.5g chain_step_ups_paths=%.2f\n",
         path.c_str(), method.c_str(), width, height, photons, (long long)renderer.iterations(), seconds / n, t.eye / n,
         t.tree / n, uniform_passes > 0 ? uniform_photon_s / uniform_passes : 0.0,
         chain_passes > 0 ? t.chain_photon / chain_passes : 0.0, t.maps,
@@ -60,7 +63,10 @@ int main(int argc, char** argv) {
         ps::share(s.uniform.visible, s.uniform.paths),
         ps::share(s.uniform.sampled_visible_rvis, s.uniform.sampled),
         ps::share(chain.recorded_visible, chain.steps),
-        ps::share(chain.candidates_visible, chain.candidates), renderer.initial_radius());
+        ps::share(chain.candidates_visible, chain.candidates), renderer.initial_radius(),
+        uniform_passes > 0 && chain_passes > 0 && uniform_photon_s > 0
+            ? (t.chain_photon / chain_passes) / (uniform_photon_s / uniform_passes)
+            : 0.0);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_sppm: %s\n", e.what());

@@ -8,7 +8,9 @@
 #   2. SPPM at the paper's resolutions and photons per pass, per method:
 #      ups (4 passes), rapt (4 passes), ours (10 UPS passes + 4 chain passes).
 #      The paper's Table 1 (visible shares, UPS / RAPT / ours):
-#      Door 1.5 / 36.4 / 43.7 %, Dark Room 23.6 / 61.9 / 71.2 %, Cornell 72.1 / 84.7 / 83.2 %.
+#      Door 1.5 / 36.4 / 43.7 %, Dark Room 23.6 / 61.9 / 71.2 %, Cornell 72.1 / 84.7 / 83.2 %;
+#   3. at 160x120 (12.5K / 6.25K photons per pass): ours' chain step in UPS
+#      paths (chain_step_ups_paths) and UPS's eye_s + kdtree_s per iteration.
 set -euo pipefail
 build=${1:-build}
 cd "$(dirname "$0")/../.."
@@ -36,3 +38,7 @@ for method in ups rapt ours; do
   "$build/bench_sppm" scenes/darkroom.gltf 640 480 100000 4 "$method"
   "$build/bench_sppm" scenes/cornell.gltf 512 512 50000 4 "$method"
 done
+echo "== a chain step in UPS paths, and UPS's per-iteration overhead (160x120; issue 13 parts 2 and 3)"
+"$build/bench_sppm" scenes/door.gltf 160 120 12500 4 ours
+"$build/bench_sppm" scenes/darkroom.gltf 160 120 6250 4 ours
+"$build/bench_sppm" scenes/door.gltf 160 120 12500 10 ups
