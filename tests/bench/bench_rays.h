@@ -30,7 +30,6 @@ struct Options {
   std::string scene;
   long rays = 1000000;
   long runs = 5;
-  long subdivide_to = 0;
   long split = 1;
 };
 
@@ -48,15 +47,13 @@ inline Options parse_options(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     bool has_value = i + 1 < argc;
-    if ((a == "--rays" || a == "--runs" || a == "--subdivide-to" || a == "--split") && !has_value) {
+    if ((a == "--rays" || a == "--runs" || a == "--split") && !has_value) {
       throw InputError(a + ": missing value");
     }
     if (a == "--rays") {
       o.rays = parse_count(a, argv[++i], 1);
     } else if (a == "--runs") {
       o.runs = parse_count(a, argv[++i], 1);
-    } else if (a == "--subdivide-to") {
-      o.subdivide_to = parse_count(a, argv[++i], 0);
     } else if (a == "--split") {
       o.split = parse_count(a, argv[++i], 1);
     } else if (!a.empty() && a[0] != '-' && o.scene.empty()) {
@@ -104,30 +101,9 @@ inline void split(Scene* s, long k) {
   *s = std::move(out);
 }
 
-// One 1 -> 4 midpoint split of every triangle; children keep the material.
-inline void subdivide(Scene* s) {
-  Scene out = *s;
-  out.triangles.clear();
-  out.material_of.clear();
-  out.degenerate.clear();
-  for (size_t t = 0; t < s->triangles.size(); ++t) {
-    const auto& p = s->triangles[t].p;
-    Vec3 m01 = (p[0] + p[1]) * Real(0.5), m12 = (p[1] + p[2]) * Real(0.5), m20 = (p[2] + p[0]) * Real(0.5);
-    const Triangle children[4] = {{{p[0], m01, m20}}, {{m01, p[1], m12}}, {{m20, m12, p[2]}}, {{m01, m12, m20}}};
-    bool parent_degenerate = t < s->degenerate.size() && s->degenerate[t];
-    for (const Triangle& c : children) {
-      out.triangles.push_back(c);
-      out.material_of.push_back(t < s->material_of.size() ? s->material_of[t] : 0);
-      out.degenerate.push_back(parent_degenerate || triangle_area(c) == 0 ? 1 : 0);
-    }
-  }
-  *s = std::move(out);
-}
-
 inline Scene load_scene(const Options& opt) {
   Scene scene = read_gltf(opt.scene);
   split(&scene, opt.split);
-  while (!scene.triangles.empty() && scene.triangles.size() < size_t(opt.subdivide_to)) subdivide(&scene);
   return scene;
 }
 

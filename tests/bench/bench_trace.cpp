@@ -1,4 +1,4 @@
-// bench_trace SCENE.gltf [--rays N] [--runs K] [--subdivide-to T] [--split K]
+// bench_trace SCENE.gltf [--rays N] [--runs K] [--split K]
 //
 // Closest-hit throughput of the BVH on one scene, single-threaded, in rays
 // per second of this process's CPU time (the machine may be shared: wall
@@ -9,9 +9,8 @@
 // on their front side, cosine distributed, as diffuse bounces do. With no
 // camera all rays are of the second kind. --split K splits every triangle
 // into K x K (the Cornell's 358 triangles at K = 19 give 129,238, the size
-// of a Cornell whose walls and boxes are split into 62 x 62 quads);
-// --subdivide-to T then splits every triangle into four at its edge
-// midpoints until there are at least T. Prints one line:
+// of a Cornell whose walls and boxes are split into 62 x 62 quads).
+// Prints one line:
 //   scene=<name> triangles=<n> build_s=<x> rays=<N> mrays_per_s_median=<x>
 //   mrays_per_s_runs=<a,b,...> hit_share=<x> nodes=<n>
 #include <chrono>
@@ -51,7 +50,7 @@ int main(int argc, char** argv) {
     return ps::run(argc, argv);
   } catch (const ps::InputError& e) {
     std::fprintf(stderr,
-                 "bench_trace: %s\nusage: bench_trace SCENE.gltf [--rays N] [--runs K] [--subdivide-to T] [--split K]\n",
+                 "bench_trace: %s\nusage: bench_trace SCENE.gltf [--rays N] [--runs K] [--split K]\n",
                  e.what());
     return 2;
   } catch (const ps::RunError& e) {

@@ -1,4 +1,4 @@
-// bench_embree SCENE.gltf [--rays N] [--runs K] [--subdivide-to T] [--split K]
+// bench_embree SCENE.gltf [--rays N] [--runs K] [--split K]
 //
 // The comparison of issue 13: Embree 3 (Debian's libembree-dev, when it is
 // installed; never a dependency of the build or of make test), single-
