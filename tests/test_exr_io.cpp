@@ -245,6 +245,45 @@ TEST(ExrIo, LuminanceOnlyFileIsInputError) {
   }
 }
 
+// The standard error travels as the layer "sigma", bit for bit; a file
+// without it reads with no sigma; a layer missing a channel is refused.
+TEST(ExrIo, SigmaLayerRoundTripsBitExact) {
+  const TempFile temp("sigma.exr");
+  Image image(3, 2);
+  image.sigma.assign(image.rgb.size(), 0.0f);
+  for (size_t i = 0; i < image.rgb.size(); ++i) {
+    image.rgb[i] = 0.25f * float(i);
+    image.sigma[i] = float_of_bits(0x3c000001u + uint32_t(i) * 977u);
+  }
+  write_exr(temp.path, image);
+  const Image read = read_exr(temp.path);
+  EXPECT_EQ(read.rgb, image.rgb);
+  ASSERT_EQ(read.sigma.size(), image.sigma.size());
+  for (size_t i = 0; i < image.sigma.size(); ++i) EXPECT_EQ(bits_of(read.sigma[i]), bits_of(image.sigma[i])) << i;
+  Imf::InputFile file(temp.path.c_str());
+  for (const char* name : {"sigma.R", "sigma.G", "sigma.B"})
+    EXPECT_NE(file.header().channels().findChannel(name), nullptr) << name;
+
+  image.sigma.clear();
+  write_exr(temp.path, image);
+  EXPECT_TRUE(read_exr(temp.path).sigma.empty());
+
+  image.sigma.assign(5, 0.1f);
+  EXPECT_THROW(write_exr(temp.path, image), RunError);
+}
+
+TEST(ExrIo, SigmaLayerMissingAChannelIsInputError) {
+  const TempFile temp("sigma_partial.exr");
+  write_float_channels(temp.path, {"R", "G", "B", "sigma.R", "sigma.B"});
+  try {
+    read_exr(temp.path);
+    ADD_FAILURE() << "a sigma layer without sigma.G was read";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              temp.path + ": layer 'sigma' has no channel 'sigma.G' (it needs sigma.R, sigma.G and sigma.B)");
+  }
+}
+
 TEST(ExrIo, TruncatedFileIsInputError) {
   const TempFile whole_file("whole.exr");
   const std::string& whole = whole_file.path;

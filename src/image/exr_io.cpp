@@ -19,6 +19,8 @@ namespace ps {
 namespace {
 
 const char* const kChannelNames[3] = {"R", "G", "B"};
+// The standard error of each value (Image::sigma): the layer "sigma".
+const char* const kSigmaChannelNames[3] = {"sigma.R", "sigma.G", "sigma.B"};
 
 // A corrupt header can claim any data window; refusing absurd sizes keeps a
 // bad file from becoming a multi-gigabyte allocation (2^28 pixels is 16384^2).
@@ -47,6 +49,9 @@ void check_writable(const Image& image) {
     throw std::runtime_error("pixel buffer holds " + std::to_string(image.rgb.size()) +
                              " floats, a " + image_size(image) + " image needs " +
                              std::to_string(expected));
+  if (!image.sigma.empty() && image.sigma.size() != expected)
+    throw std::runtime_error("sigma buffer holds " + std::to_string(image.sigma.size()) + " floats, a " +
+                             image_size(image) + " image needs " + std::to_string(expected));
   std::set<std::string> keys;
   for (const auto& [key, value] : image.metadata)
     if (!keys.insert(key).second)
@@ -66,6 +71,8 @@ void write_exr(const std::string& path, const Image& image) {
     Imf::Header header(image.width, image.height);
     header.compression() = Imf::ZIP_COMPRESSION;
     for (const char* name : kChannelNames) header.channels().insert(name, Imf::Channel(Imf::FLOAT));
+    if (!image.sigma.empty())
+      for (const char* name : kSigmaChannelNames) header.channels().insert(name, Imf::Channel(Imf::FLOAT));
     for (const auto& [key, value] : image.metadata)
       header.insert(kExrMetadataPrefix + key, Imf::StringAttribute(value));
 
@@ -77,6 +84,11 @@ void write_exr(const std::string& path, const Image& image) {
     for (int c = 0; c < 3; ++c)
       frame_buffer.insert(kChannelNames[c],
                           Imf::Slice(Imf::FLOAT, base + c * sizeof(float), x_stride, y_stride));
+    char* sigma_base = reinterpret_cast<char*>(const_cast<float*>(image.sigma.data()));
+    if (!image.sigma.empty())
+      for (int c = 0; c < 3; ++c)
+        frame_buffer.insert(kSigmaChannelNames[c],
+                            Imf::Slice(Imf::FLOAT, sigma_base + c * sizeof(float), x_stride, y_stride));
 
     Imf::OutputFile file(path.c_str(), header, kExrThreads);
     file.setFrameBuffer(frame_buffer);
@@ -95,6 +107,13 @@ Image read_exr(const std::string& path) {
     for (const char* name : kChannelNames)
       if (header.channels().findChannel(name) == nullptr)
         throw InputError(path + ": no channel '" + name + "'");
+    // The sigma layer is all three channels or none.
+    int sigma_channels = 0;
+    for (const char* name : kSigmaChannelNames) sigma_channels += header.channels().findChannel(name) != nullptr;
+    if (sigma_channels != 0 && sigma_channels != 3)
+      for (const char* name : kSigmaChannelNames)
+        if (header.channels().findChannel(name) == nullptr)
+          throw InputError(path + ": layer 'sigma' has no channel '" + name + "' (it needs sigma.R, sigma.G and sigma.B)");
 
     // Our files have display window = data window. For a file whose data
     // window is smaller or offset, the image is the data window alone: the
@@ -119,6 +138,12 @@ Image read_exr(const std::string& path) {
       frame_buffer.insert(kChannelNames[c],
                           Imf::Slice::Make(Imf::FLOAT, image.rgb.data() + c, data_window,
                                            x_stride, y_stride));
+    if (sigma_channels == 3) {
+      image.sigma.assign(image.rgb.size(), 0.0f);
+      for (int c = 0; c < 3; ++c)
+        frame_buffer.insert(kSigmaChannelNames[c],
+                            Imf::Slice::Make(Imf::FLOAT, image.sigma.data() + c, data_window, x_stride, y_stride));
+    }
     file.setFrameBuffer(frame_buffer);
     file.readPixels(data_window.min.y, data_window.max.y);
 

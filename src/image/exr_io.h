@@ -14,13 +14,17 @@ inline constexpr const char* kExrMetadataPrefix = "photonshoot/";
 
 // Writes R, G, B as 32-bit FLOAT (not HALF: ground-truth comparisons must see
 // every bit the renderer produced), scanlines, ZIP compression; each metadata
-// pair becomes a string attribute "photonshoot/<key>". Writing the same Image
-// twice gives byte-identical files.
+// pair becomes a string attribute "photonshoot/<key>". A non-empty
+// Image::sigma is written as the layer "sigma" (channels sigma.R, sigma.G,
+// sigma.B, FLOAT). Writing the same Image twice gives byte-identical files.
 // Throws RunError("<path>: cannot write EXR: <reason>").
 void write_exr(const std::string& path, const Image& image);
 
-// Reads channels R, G, B of any pixel type as float, and the "photonshoot/*"
-// string attributes back into metadata (prefix stripped, sorted by key).
+// Reads channels R, G, B of any pixel type as float, the layer "sigma" into
+// Image::sigma when the file has it (empty otherwise), and the
+// "photonshoot/*" string attributes back into metadata (prefix stripped,
+// sorted by key). A sigma layer missing one of its three channels is an
+// InputError naming the file and the channel.
 // Throws InputError("<path>: cannot read EXR: <reason>") for a missing,
 // truncated or corrupt file and InputError("<path>: no channel 'G'") when a
 // colour channel is absent.

@@ -1,5 +1,6 @@
 // A linear RGB float image, row-major from the top-left pixel, with the
-// run metadata (key, value) that the EXR header carries.
+// run metadata (key, value) that the EXR header carries and, for a
+// path-traced image, the standard error of every value.
 #pragma once
 
 #include <string>
@@ -11,6 +12,9 @@ namespace ps {
 struct Image {
   int width = 0, height = 0;
   std::vector<float> rgb;  // 3 * width * height
+  // The standard error of each value's mean, laid out as rgb, or empty
+  // (an image without a noise estimate; notes/formats.md).
+  std::vector<float> sigma;
   std::vector<std::pair<std::string, std::string>> metadata;
 
   Image() = default;

@@ -3,7 +3,14 @@
 # (issue #5, item 1), written as DIR/reference_<scene>.exr (+ .png preview)
 # and DIR/reference_<scene>.txt (key: value lines: the method, the command
 # line, the resolution, the run time, an estimate of the reference's own
-# noise). DIR is scenes/ unless --out-dir says otherwise.
+# noise, and whether the EXR carries a per-pixel standard error). DIR is
+# scenes/ unless --out-dir says otherwise.
+#
+# The path-traced references carry the standard error of every pixel's mean
+# as the EXR layer sigma (16 batches of the paths; notes/formats.md), so
+# `photonshoot compare reference_<scene>.exr YOURS.exr` gives a noise-aware
+# verdict. The UPS reference (darkroom) has none: SPPM pixels share their
+# photons, so no per-pixel estimate would be independent across pixels.
 #
 #   tests/experiments/make_references.sh [--profile full|quick] [--out-dir DIR]
 #                                        [--scale F] [--jobs N] [scene ...]
@@ -142,6 +149,11 @@ make_one() {
     else
       echo "noise_probe: rmse of one ${probe}-s UPS run $one (two seeds, rmse / sqrt 2)"
       echo "noise_estimate_rmse: $e (probe scaled by t^-0.3; a model; bias not included)"
+    fi
+    if [ "$method" = pt ]; then
+      echo "sigma: EXR layer sigma, the standard error of each pixel's mean from $(awk -v n="$amount" 'BEGIN { print (n < 16 ? n : 16) }') batches of its paths"
+    else
+      echo "sigma: none (SPPM: compare it with a UPS run of the same settings and another seed)"
     fi
     echo "machine: $(nproc) cores, $(uname -m)"
   } > "$out_dir/reference_$scene.txt"

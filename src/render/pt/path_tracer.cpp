@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "geometry/spawn.h"
+#include "render/pt/batch_standard_error.h"
 #include "math/sampling.h"
 #include "render/bsdf.h"
 #include "util/progress.h"
@@ -96,22 +98,41 @@ Rgb path_radiance(const RenderContext& ctx, Ray ray, const PathTracerSettings& s
 Image render_path_traced(const RenderContext& ctx, const PathTracerSettings& settings, PathTracerStats* stats) {
   Timer timer;
   Image image(ctx.width, ctx.height);
+  // The standard error of each pixel's mean from B batches of its paths
+  // (render/pt/batch_standard_error.h); none below 2 paths per pixel.
+  const int batches_per_pixel = standard_error_batches(settings.spp);
+  const bool with_sigma = batches_per_pixel >= 2;
+  PixelBatches batches;
+  if (with_sigma) {
+    image.sigma.assign(image.rgb.size(), 0.0f);
+    image.metadata.emplace_back("sigma_batches", std::to_string(batches_per_pixel));
+  }
   Progress progress("pt", double(ctx.height), settings.quiet);
   for (int y = 0; y < ctx.height; ++y) {
     for (int x = 0; x < ctx.width; ++x) {
       Rng rng(settings.seed, pixel_stream(x, y, ctx.width));
       Rgb sum;
+      if (with_sigma) reset_batches(batches, settings.spp);
       for (int s = 0; s < settings.spp; ++s) {
         Real jx = rng.uniform(), jy = rng.uniform();
         Ray ray = camera_ray(ctx.camera, ctx.width, ctx.height, Real(x) + jx, Real(y) + jy);
         ++stats->camera_rays;
-        sum += path_radiance(ctx, ray, settings, rng, stats);
+        const Rgb L = path_radiance(ctx, ray, settings, rng, stats);
+        sum += L;
+        if (with_sigma) add_path(batches, s, L);
       }
       Rgb mean = settings.spp > 0 ? sum / double(settings.spp) : Rgb();
       float* px = image.pixel(x, y);
       px[0] = float(mean.r);
       px[1] = float(mean.g);
       px[2] = float(mean.b);
+      if (with_sigma) {
+        const Rgb sigma = batch_standard_error(batches, mean);
+        float* sx = &image.sigma[size_t(px - image.rgb.data())];
+        sx[0] = float(sigma.r);
+        sx[1] = float(sigma.g);
+        sx[2] = float(sigma.b);
+      }
     }
     progress.update(double(y + 1));
   }

@@ -28,7 +28,10 @@ struct PathTracerStats {
   double seconds = 0;
 };
 
-// Radiance per pixel, the average of spp jittered paths (box filter).
+// Radiance per pixel, the average of spp jittered paths (box filter), and
+// with spp >= 2 the standard error of each pixel's mean in Image::sigma,
+// from min(spp, 16) batches of its paths (render/pt/batch_standard_error.h),
+// the batch count in the metadata as "sigma_batches".
 Image render_path_traced(const RenderContext& ctx, const PathTracerSettings& settings, PathTracerStats* stats);
 
 // One path's radiance estimate for the camera ray `ray`: exposed for tests.
