@@ -115,6 +115,93 @@ TEST(Cli, RenderIsBitIdenticalForTheSameSeedAndCompareReportsZero) {
 }
 
 
+// The value of "name: value" in compare's output ("" when absent).
+std::string field(const std::string& output, const std::string& name) {
+  const size_t at = output.find("\n" + name + ": ");
+  if (at == std::string::npos) return "";
+  const size_t start = at + name.size() + 3;
+  return output.substr(start, output.find('\n', start) - start);
+}
+
+// Cornell with its lamp 5 % brighter: the same file but emissiveStrength.
+std::string brighter_cornell(const std::string& dir) {
+  std::string gltf = read_file_bytes(source_path("scenes/cornell.gltf"));
+  const std::string from = "\"emissiveStrength\": 4.25";
+  const size_t at = gltf.find(from);
+  EXPECT_NE(at, std::string::npos) << "the Cornell lamp's strength moved";
+  if (at != std::string::npos) gltf.replace(at, from.size(), "\"emissiveStrength\": 4.4625");
+  const std::string path = dir + "/cornell_brighter.gltf";
+  std::ofstream(path, std::ios::binary) << gltf;
+  return path;
+}
+
+// compare's noise-aware verdict: two path-traced renders with other seeds
+// are the same image up to noise; the lamp 5 % brighter is not; the same
+// seed twice gets no verdict, and says why. (Seeds 1 and 2 at this size are
+// one of the false alarms, 0.8 % of independent pairs: z_shift = -3.05,
+// p_value_shift = 0.002; any fixed pair is a fixed test, and 3 and 4 is not one.)
+TEST(Cli, CompareGivesANoiseAwareVerdict) {
+  const std::string dir = scratch_dir("compare-verdict");
+  const std::string base = " --method pt --spp 256 --width 32 --height 32 --quiet";
+  ASSERT_EQ(run_cli("render " + source_path("scenes/cornell.gltf") + base + " --seed 3 --out " + dir + "/a.exr").status, 0);
+  ASSERT_EQ(run_cli("render " + source_path("scenes/cornell.gltf") + base + " --seed 4 --out " + dir + "/b.exr").status, 0);
+  ASSERT_EQ(run_cli("render " + brighter_cornell(dir) + base + " --seed 4 --out " + dir + "/c.exr").status, 0);
+
+  const CliResult same = run_cli("compare " + dir + "/a.exr " + dir + "/b.exr");
+  EXPECT_EQ(same.status, 0) << same.output;
+  EXPECT_EQ(field(same.output, "noise"), "sigma of both images");
+  for (const char* name : {"z_rms", "z_max", "frac_z_gt_3", "p_value", "p_value_shift", "p_value_max"})
+    EXPECT_FALSE(field(same.output, name).empty()) << name << "\n" << same.output;
+  EXPECT_EQ(field(same.output, "false_alarm_rate"), "0.01");
+  EXPECT_EQ(field(same.output, "consistent"), "yes") << same.output;
+
+  const CliResult brighter = run_cli("compare " + dir + "/a.exr " + dir + "/c.exr");
+  EXPECT_EQ(brighter.status, 0);
+  EXPECT_EQ(field(brighter.output, "consistent"), "no") << brighter.output;
+
+  const CliResult twice = run_cli("compare " + dir + "/b.exr " + dir + "/c.exr");
+  EXPECT_EQ(field(twice.output, "consistent"), "none") << twice.output;
+  EXPECT_NE(field(twice.output, "reason").find("both runs used seed 4"), std::string::npos) << twice.output;
+}
+
+// Two UPS runs of the same settings are compared like with like over tiles;
+// a UPS image against a path-traced one gets no verdict.
+TEST(Cli, CompareOfTwoUpsRunsIsLikeWithLike) {
+  const std::string dir = scratch_dir("compare-ups");
+  const std::string base = "render " + source_path("scenes/cornell.gltf") +
+                           " --method ups --iterations 4 --photons 2000 --width 120 --height 96 --quiet";
+  ASSERT_EQ(run_cli(base + " --seed 1 --out " + dir + "/a.exr").status, 0);
+  ASSERT_EQ(run_cli(base + " --seed 2 --out " + dir + "/b.exr").status, 0);
+  ASSERT_EQ(run_cli("render " + source_path("scenes/cornell.gltf") +
+                    " --method pt --spp 4 --width 120 --height 96 --quiet --seed 3 --out " + dir + "/pt.exr").status, 0);
+  const CliResult pair = run_cli("compare " + dir + "/a.exr " + dir + "/b.exr");
+  EXPECT_EQ(pair.status, 0);
+  EXPECT_EQ(field(pair.output, "noise").rfind("pair: like with like, two ups runs of the same settings", 0), 0u)
+      << pair.output;
+  EXPECT_EQ(field(pair.output, "tiles"), "20 (16x16 pixels, 8 apart)");
+  EXPECT_EQ(field(pair.output, "consistent"), "yes") << pair.output;
+  const CliResult mixed = run_cli("compare " + dir + "/pt.exr " + dir + "/a.exr");
+  EXPECT_EQ(field(mixed.output, "consistent"), "none") << mixed.output;
+  EXPECT_NE(field(mixed.output, "reason").find("a.exr is an SPPM image"), std::string::npos) << mixed.output;
+}
+
+// compare names the file in its size and non-finite messages.
+TEST(Cli, CompareNamesTheFileInItsErrors) {
+  const std::string dir = scratch_dir("compare-errors");
+  write_exr(dir + "/small.exr", Image(4, 4));
+  write_exr(dir + "/wide.exr", Image(8, 4));
+  Image bad(4, 4);
+  bad.pixel(1, 2)[2] = std::nanf("");
+  write_exr(dir + "/bad.exr", bad);
+  CliResult r = run_cli("compare " + dir + "/small.exr " + dir + "/wide.exr");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, "photonshoot compare: image sizes differ: " + dir + "/small.exr is 4x4, " + dir +
+                          "/wide.exr is 8x4\n");
+  r = run_cli("compare " + dir + "/small.exr " + dir + "/bad.exr");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, "photonshoot compare: " + dir + "/bad.exr: pixel (1, 2) channel B is nan\n");
+}
+
 // SPPM's side files: the convergence CSV with a row per checkpoint, the
 // checkpoint images, the statistics and the oracle dumps.
 TEST(Cli, UpsWritesConvergenceCheckpointsStatsAndDumps) {

@@ -97,8 +97,8 @@ void expect_input_error(const Image& reference, const Image& test, const std::st
 }
 
 TEST(Metrics, SizeMismatchIsInputError) {
-  expect_input_error(Image(64, 64), Image(32, 32), "image sizes differ: 64x64 against 32x32");
-  expect_input_error(Image(2, 1), Image(1, 2), "image sizes differ: 2x1 against 1x2");
+  expect_input_error(Image(64, 64), Image(32, 32), "image sizes differ: reference image is 64x64, test image is 32x32");
+  expect_input_error(Image(2, 1), Image(1, 2), "image sizes differ: reference image is 2x1, test image is 1x2");
   expect_input_error(Image(), Image(), "cannot compare empty images (0x0)");
 }
 

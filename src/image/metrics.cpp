@@ -16,10 +16,10 @@ std::string image_size(const Image& image) {
 
 // A NaN or infinity would turn every metric into NaN or inf without saying
 // where it came from; naming the first one points at the bug.
-void check_finite(const Image& image, const char* which) {
+void check_finite(const Image& image, const std::string& which) {
   const size_t expected = size_t(3) * size_t(image.width) * size_t(image.height);
   if (image.rgb.size() != expected)
-    throw InputError(std::string(which) + " image: pixel buffer holds " +
+    throw InputError(which + ": pixel buffer holds " +
                      std::to_string(image.rgb.size()) + " floats, a " + image_size(image) +
                      " image needs " + std::to_string(expected));
   for (size_t i = 0; i < image.rgb.size(); ++i) {
@@ -27,26 +27,27 @@ void check_finite(const Image& image, const char* which) {
     if (std::isfinite(v)) continue;
     const size_t p = i / 3;
     const int x = int(p % size_t(image.width)), y = int(p / size_t(image.width));
-    throw InputError(std::string(which) + " image: pixel (" + std::to_string(x) + ", " +
+    throw InputError(which + ": pixel (" + std::to_string(x) + ", " +
                      std::to_string(y) + ") channel " + "RGB"[i % 3] + " is " +
                      (std::isnan(v) ? "nan" : (v > 0 ? "+inf" : "-inf")));
   }
 }
 
-void check_comparable(const Image& reference, const Image& test) {
+void check_comparable(const Image& reference, const Image& test, const ImageNames& names) {
   if (reference.width != test.width || reference.height != test.height)
-    throw InputError("image sizes differ: " + image_size(reference) + " against " +
-                     image_size(test));
+    throw InputError("image sizes differ: " + names.reference + " is " + image_size(reference) + ", " +
+                     names.test + " is " + image_size(test));
   if (reference.width <= 0 || reference.height <= 0)
     throw InputError("cannot compare empty images (" + image_size(reference) + ")");
-  check_finite(reference, "reference");
-  check_finite(test, "test");
+  check_finite(reference, names.reference);
+  check_finite(test, names.test);
 }
 
 }  // namespace
 
-ImageMetrics compare_images(const Image& reference, const Image& test, double relmse_epsilon) {
-  check_comparable(reference, test);
+ImageMetrics compare_images(const Image& reference, const Image& test, double relmse_epsilon,
+                            const ImageNames& names) {
+  check_comparable(reference, test, names);
   // Zero would divide 0 by 0 wherever the reference is black.
   if (!(relmse_epsilon > 0.0) || !std::isfinite(relmse_epsilon))
     throw InputError("relmse epsilon must be a positive number, not " +
@@ -83,8 +84,8 @@ ImageMetrics compare_images(const Image& reference, const Image& test, double re
   return m;
 }
 
-Image difference_image(const Image& reference, const Image& test) {
-  check_comparable(reference, test);
+Image difference_image(const Image& reference, const Image& test, const ImageNames& names) {
+  check_comparable(reference, test, names);
   Image difference(reference.width, reference.height);
   for (size_t i = 0; i < reference.rgb.size(); ++i)
     difference.rgb[i] = float(std::abs(double(test.rgb[i]) - double(reference.rgb[i])));

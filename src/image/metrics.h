@@ -27,16 +27,22 @@ struct ImageMetrics {
   double relmse_epsilon = kRelMseEpsilon;
 };
 
-// Throws InputError when the sizes differ ("image sizes differ: 64x64 against
-// 32x32", reference first), when the images are empty, when relmse_epsilon is
-// not a positive finite number, or when either image holds a NaN or an
-// infinity ("test image: pixel (3, 7) channel G is nan").
+// What the error messages call the two images: their files, for compare.
+struct ImageNames {
+  std::string reference = "reference image";
+  std::string test = "test image";
+};
+
+// Throws InputError when the sizes differ ("image sizes differ: a.exr is
+// 64x64, b.exr is 32x32", reference first), when the images are empty, when
+// relmse_epsilon is not a positive finite number, or when either image holds
+// a NaN or an infinity ("b.exr: pixel (3, 7) channel G is nan").
 ImageMetrics compare_images(const Image& reference, const Image& test,
-                            double relmse_epsilon = kRelMseEpsilon);
+                            double relmse_epsilon = kRelMseEpsilon, const ImageNames& names = {});
 
 // |test - ref| per pixel and channel, no metadata; the same InputErrors as
 // compare_images (but for the epsilon).
-Image difference_image(const Image& reference, const Image& test);
+Image difference_image(const Image& reference, const Image& test, const ImageNames& names = {});
 
 // One "name: value" line each (values as %.9g): rmse, relmse, mae, max_abs,
 // mean_r, mean_g, mean_b, then relmse_epsilon.
