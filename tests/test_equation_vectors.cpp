@@ -5,8 +5,7 @@
 // rounds a handful of times, and a literal like 0.7 reaches us rounded to a
 // double, moving the results by ~1e-16); Eq. (13)'s closed form 1e-11 (its
 // lgamma of n ~ n ln n = 1.4e7 at n = 10^6 in long double leaves ~1e-12).
-// An "error" cell: the function must throw. Eq. (7) has no function of its
-// own yet (the eye pass multiplies T inline), so eq07.csv is only parsed.
+// An "error" cell: the function must throw.
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
@@ -173,16 +172,13 @@ TEST(EquationVectors, Eq06HitPointImportance) {
   check_file("eq06.csv", 1, [](const Row& r) { return std::vector<double>{hit_point_importance(r.rgb("T"), r["W_e"])}; });
 }
 
-// No function computes Eq. (7)'s step yet: the file must at least be well formed.
-TEST(EquationVectors, Eq07FileIsWellFormed) {
-  const VectorFile file = read_vectors("eq07.csv");
-  EXPECT_EQ(file.columns.size(), 12u);
-  EXPECT_GE(file.rows.size(), 5u);
-  for (const auto& cells : file.rows)
-    for (const std::string& c : cells)
-      if (c != "error") {
-        EXPECT_NO_THROW(number(c)) << c;
-      }
+// Eq. (7)'s estimate, one scattering event: T times the sampled bounce's
+// weight f_r |cos| / pdf, then the roulette's 1/q.
+TEST(EquationVectors, Eq07EyePathThroughputStep) {
+  check_file("eq07.csv", 3, [](const Row& r) {
+    const Rgb weight = r.rgb("f_r") * (r["cos_abs"] / r["pdf"]);
+    return channels(eye_path_throughput_survived(eye_path_throughput_scattered(r.rgb("T"), weight), r["q"]));
+  });
 }
 
 TEST(EquationVectors, Eq08ImportanceDensity) {
