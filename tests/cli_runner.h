@@ -17,9 +17,8 @@ struct CliResult {
   std::string output;  // stdout and stderr together
 };
 
-// `prefix` is shell text run first in the same shell, e.g. "ulimit -f 1;".
-inline CliResult run_cli_in_shell(const std::string& prefix, const std::string& arguments) {
-  std::string command = prefix + " " + std::string(PHOTONSHOOT_BINARY) + " " + arguments + " 2>&1";
+// Runs one shell command line and captures what it prints.
+inline CliResult run_shell(const std::string& command) {
   CliResult r;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return r;
@@ -29,6 +28,11 @@ inline CliResult run_cli_in_shell(const std::string& prefix, const std::string& 
   int raw = pclose(pipe);
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   return r;
+}
+
+// `prefix` is shell text run first in the same shell, e.g. "ulimit -f 1;".
+inline CliResult run_cli_in_shell(const std::string& prefix, const std::string& arguments) {
+  return run_shell(prefix + " " + std::string(PHOTONSHOOT_BINARY) + " " + arguments + " 2>&1");
 }
 
 inline CliResult run_cli(const std::string& arguments) { return run_cli_in_shell("", arguments); }

@@ -3,12 +3,10 @@
 // fails its test instead of hanging it. cli_runner.h mixes in stdout.
 #pragma once
 
-#include <sys/wait.h>
-
 #include <algorithm>
-#include <array>
-#include <cstdio>
 #include <string>
+
+#include "cli_runner.h"
 
 namespace ps::testing {
 
@@ -21,15 +19,8 @@ struct StderrRun {
 inline StderrRun run_for_stderr(const std::string& arguments, const std::string& before = "") {
   std::string command =
       before + "timeout 20 " + std::string(PHOTONSHOOT_BINARY) + " " + arguments + " 2>&1 >/dev/null";
-  StderrRun r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.err.append(buf.data(), n);
-  int raw = pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
+  const CliResult c = run_shell(command);
+  return StderrRun{c.status, c.output};
 }
 
 inline long line_count(const std::string& text) { return long(std::count(text.begin(), text.end(), '\n')); }
