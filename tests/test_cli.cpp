@@ -225,6 +225,38 @@ TEST(Cli, UpsWritesConvergenceCheckpointsStatsAndDumps) {
   EXPECT_EQ(radius.width, 16);
 }
 
+// A chain method's dump holds both flux sums: with R, N_paths and the
+// chain's display scale from the dump alone, (tau_UPS + scale tau_chain) /
+// (pi R^2 N_paths) is the image's photon part. The Door's camera sees no
+// emitter, so that is nearly every pixel's whole value (the eye pass adds
+// emission seen directly, never subtracts).
+TEST(Cli, ChainDumpHoldsBothFluxSumsThatMakeTheImage) {
+  std::string dir = scratch_dir("chain-dump");
+  CliResult r = run_cli("render " + source_path("scenes/door.gltf") +
+                        " --method ours --preprocess-passes 2 --iterations 5 --photons 3000 --width 24 --height 18" +
+                        " --quiet --dump " + dir + "/dump --out " + dir + "/ours.exr");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const Image image = read_exr(dir + "/ours.exr"), radius = read_exr(dir + "/dump/radius.exr");
+  const Image tau_uniform = read_exr(dir + "/dump/flux.exr"), tau_chain = read_exr(dir + "/dump/flux_chain.exr");
+  double scale = 0, paths = 0;
+  for (const auto& [key, value] : tau_chain.metadata) {
+    if (key == "image_scale") scale = std::stod(value);
+    if (key == "photon_paths") paths = std::stod(value);
+  }
+  ASSERT_GT(scale, 0);
+  EXPECT_EQ(paths, 5 * 3000);
+  size_t equal = 0, chain_lit = 0;
+  for (size_t i = 0; i < image.rgb.size(); ++i) {
+    const double R = radius.rgb[i], L = image.rgb[i];
+    const double photon_part = (double(tau_uniform.rgb[i]) + scale * tau_chain.rgb[i]) / (M_PI * R * R * paths);
+    chain_lit += tau_chain.rgb[i] > 0;
+    EXPECT_LE(photon_part, L * (1 + 1e-5) + 1e-30) << i;
+    equal += std::abs(photon_part - L) <= 1e-5 * L + 1e-30;
+  }
+  EXPECT_GT(chain_lit, image.rgb.size() / 4);
+  EXPECT_GT(equal, image.rgb.size() * 95 / 100);
+}
+
 TEST(Cli, UpsRefusesAnEndlessRunAndAReferenceOfAnotherSize) {
   std::string dir = scratch_dir("ups-refusals");
   std::string scene = source_path("scenes/cornell.gltf");

@@ -32,7 +32,7 @@ void dump_sppm_state(const SppmRenderer& renderer, int width, int height, const 
   std::filesystem::create_directories(dir, ec);
   if (ec) throw RunError(dir + ": cannot create directory: " + ec.message());
   write_hit_points_csv(renderer.last_eye_pass(), width, dir + "/hit_points.csv");
-  Image radius(width, height), count(width, height), flux(width, height);
+  Image radius(width, height), count(width, height), flux(width, height), flux_chain(width, height);
   const std::vector<SppmPixelStats>& px = renderer.pixel_stats();
   for (size_t p = 0; p < px.size(); ++p) {
     for (int c = 0; c < 3; ++c) {
@@ -43,12 +43,24 @@ void dump_sppm_state(const SppmRenderer& renderer, int width, int height, const 
     flux.rgb[3 * p] = float(px[p].tau_uniform.r);
     flux.rgb[3 * p + 1] = float(px[p].tau_uniform.g);
     flux.rgb[3 * p + 2] = float(px[p].tau_uniform.b);
+    flux_chain.rgb[3 * p] = float(px[p].tau_chain.r);
+    flux_chain.rgb[3 * p + 1] = float(px[p].tau_chain.g);
+    flux_chain.rgb[3 * p + 2] = float(px[p].tau_chain.b);
   }
   const std::string iterations = std::to_string(renderer.iterations());
-  for (Image* im : {&radius, &count, &flux}) im->metadata = {{"iterations", iterations}};
+  for (Image* im : {&radius, &count, &flux, &flux_chain}) im->metadata = {{"iterations", iterations}};
   write_exr(dir + "/radius.exr", radius);
   write_exr(dir + "/photon_count.exr", count);
   write_exr(dir + "/flux.exr", flux);
+  if (renderer.has_chain()) {
+    // With R and N_paths, this and its scale give the image's photon part:
+    // pooled_flux (paper/sppm_equations.h) and the radiance estimate.
+    char scale[32];
+    std::snprintf(scale, sizeof scale, "%.17g", renderer.chain_image_scale());
+    flux_chain.metadata.emplace_back("image_scale", scale);
+    flux_chain.metadata.emplace_back("photon_paths", std::to_string(renderer.photon_paths()));
+    write_exr(dir + "/flux_chain.exr", flux_chain);
+  }
 }
 
 }  // namespace ps

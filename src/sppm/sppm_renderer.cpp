@@ -157,7 +157,7 @@ void SppmRenderer::check_finite(size_t p, const Rgb& phi) const {
 Image SppmRenderer::image() const {
   Image image(ctx_.width, ctx_.height);
   const double iterations = double(iteration_);
-  const double chain_scale = shooter_ ? shooter_->image_scale() : 0.0;
+  const double chain_scale = chain_image_scale();
   for (size_t p = 0; p < pixels_.size(); ++p) {
     Rgb L = iterations > 0 ? emission_sum_[p] / iterations : Rgb();
     L += sppm_radiance(pooled_flux(pixels_[p], chain_scale), pixels_[p].R, double(N_paths_));

@@ -89,6 +89,11 @@ class SppmRenderer {
   double initial_radius() const { return R0_; }
   const SppmStats& stats() const { return stats_; }
   const std::vector<SppmPixelStats>& pixel_stats() const { return pixels_; }
+  // Whether the run has chain passes (rapt, ours), and what their flux sum
+  // tau_chain is multiplied by at display time (pooled_flux): f for ours,
+  // RAPT's running share or 1 with its per-pass share; 0 until known.
+  bool has_chain() const { return shooter_ != nullptr; }
+  double chain_image_scale() const { return shooter_ ? shooter_->image_scale() : 0.0; }
   const EyePass& last_eye_pass() const { return eye_; }
   double visibility_radius() const { return r_vis_; }
   // The paper's maps, once built (ours, after the UPS passes); else null.
