@@ -55,7 +55,7 @@ foreach(test_source ${PHOTONSHOOT_TESTS})
   if(test_name STREQUAL "test_sppm_cornell" OR test_name STREQUAL "test_metropolis_methods")
     set(fixture FIXTURES_REQUIRED cornell_reference)
   endif()
-  gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ${fixture})
+  gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS ${test_name} ${fixture})
 endforeach()
 
 # The long path-traced Cornell reference the SPPM tests compare with, made

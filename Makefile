@@ -2,6 +2,8 @@
 #   make run     install missing Debian packages, build (Release), render Cornell
 #   make test    build and run every test through ctest
 #   make asan    the whole test suite under AddressSanitizer + UBSan
+#   make asan-inputs  the same for the tests that feed the program untrusted
+#                files and options (what CI runs besides make test)
 #   make bench   benchmarks (figures printed, never asserted)
 #   make scenes  regenerate scenes/*.gltf from scenes/generate_scenes.cpp
 
@@ -12,7 +14,7 @@ OUT       ?= out
 PACKAGES  := g++ make cmake pkg-config libtinygltf-dev libopenexr-dev libgtest-dev libstb-dev
 BIN       := $(BUILD)/photonshoot
 
-.PHONY: all deps build run test asan bench scenes clean
+.PHONY: all deps build run test asan asan-inputs bench scenes clean
 
 all: build
 
@@ -48,6 +50,18 @@ asan: deps
 	cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g1" -DPHOTONSHOOT_SANITIZE=ON
 	cmake --build $(ASAN) -j $(JOBS)
 	cd $(ASAN) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS)
+
+# The tests whose input is a file or an option a user wrote: parsers, the fuzz
+# cases, the I/O error paths. Only their binaries are built (ctest label = binary).
+ASAN_INPUT_TESTS := test_fuzz_inputs test_json_reader test_gltf_json_checks test_gltf_errors \
+                    test_gltf_reader test_rays_hits test_input_files test_exr_io test_options
+empty :=
+space := $(empty) $(empty)
+asan-inputs: deps
+	cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g1" -DPHOTONSHOOT_SANITIZE=ON
+	cmake --build $(ASAN) -j $(JOBS) --target $(ASAN_INPUT_TESTS)
+	cd $(ASAN) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --output-on-failure -j $(JOBS) -L '^($(subst $(space),|,$(strip $(ASAN_INPUT_TESTS))))$$'
 
 bench: build
 	bash tests/bench/run_bench.sh $(BUILD)
