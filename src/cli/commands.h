@@ -8,6 +8,7 @@ namespace ps {
 
 int run_render(const Args& args);
 int run_trace_rays(const Args& args);
+int run_trace_photons(const Args& args);
 int run_compare(const Args& args);
 int run_info(const Args& args);
 

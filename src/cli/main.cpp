@@ -23,6 +23,7 @@ struct Command {
 const Command kCommands[] = {
     {"render", 1, ps::run_render},
     {"trace-rays", 3, ps::run_trace_rays},
+    {"trace-photons", 3, ps::run_trace_photons},
     {"compare", 2, ps::run_compare},
     {"info", 1, ps::run_info},
 };

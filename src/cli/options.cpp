@@ -1,6 +1,7 @@
 #include "cli/options.h"
 
 #include <cerrno>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -68,8 +69,18 @@ std::string choice_list(const Option& o) {
 
 bool has_two_ranges(const Option& o) { return o.ranges[1].methods != 0; }
 
-// The range that applies to `method` (other commands: the first).
-const OptionRange& range_for(const Option& o, MethodSet method) {
+// The range that applies to `method`; a command without --method (method
+// 0) takes the values every method allows, the ranges' intersection.
+OptionRange range_for(const Option& o, MethodSet method) {
+  if (method == 0) {
+    OptionRange all = o.ranges[0];
+    for (const OptionRange& r : o.ranges) {
+      if (!r.methods) continue;
+      all.lo = std::max(all.lo, r.lo);
+      all.hi = std::min(all.hi, r.hi);
+    }
+    return all;
+  }
   for (const OptionRange& r : o.ranges)
     if (r.methods & method) return r;
   return o.ranges[0];
@@ -88,7 +99,7 @@ void check_value(const Option& o, const std::string& value, MethodSet method) {
     throw InputError(name + ": unknown value '" + value + "' (" + choice_list(o) + ")");
   }
   if (!is_number(o.kind)) return;
-  const OptionRange& r = range_for(o, method);
+  const OptionRange r = range_for(o, method);
   bool inside = false;
   char* end = nullptr;
   if (o.kind == OptionKind::real) {
@@ -128,8 +139,9 @@ std::string values_text(const Option& o, const std::string& command) {
   if (o.kind == OptionKind::choice) s += " one of " + choice_list(o);
   if (is_number(o.kind)) {
     s += o.kind == OptionKind::real ? " a number" : o.kind == OptionKind::odd_integer ? " an odd whole number" : " a whole number";
+    if (!takes(option::method, command)) s += " in " + range_text(o, range_for(o, 0));
     for (const OptionRange& r : o.ranges) {
-      if (!r.methods) continue;
+      if (!r.methods || !takes(option::method, command)) continue;
       if (&r != &o.ranges[0]) s += ",";
       s += " in " + range_text(o, r);
       if (has_two_ranges(o)) s += " for " + method_list(r.methods);
@@ -142,6 +154,8 @@ std::string values_text(const Option& o, const std::string& command) {
 std::string usage_line(const std::string& command) {
   if (command == "render") return "photonshoot render SCENE.gltf [options]";
   if (command == "trace-rays") return "photonshoot trace-rays SCENE.gltf IN.rays OUT.hits [options]";
+  if (command == "trace-photons")
+    return "photonshoot trace-photons SCENE.gltf IN.u OUT.photons [options]";
   if (command == "compare") return "photonshoot compare REFERENCE.exr TEST.exr [options]";
   if (command == "info") return "photonshoot info SCENE.gltf";
   return "photonshoot COMMAND ...";
@@ -157,6 +171,8 @@ const std::string& Args::value_of(const Option& o) const {
   read_.insert(o.name);
   return it->second;
 }
+
+bool Args::given(const Option& o) const { return given_.count(o.name) > 0; }
 
 bool Args::has(const Option& o) const { return !value_of(o).empty(); }
 
@@ -212,6 +228,7 @@ Args parse_args(const std::string& command, const std::vector<std::string>& argv
     }
     given[name] = value;
     given_order.push_back(o);
+    args.given_.insert(name);
   }
   if (args.positional.size() != positional_count) {
     throw InputError(command + ": expected " + std::to_string(positional_count) + " argument(s), got " +
@@ -257,10 +274,12 @@ std::string help_text(const std::string& command) {
     out << "photonshoot " << PHOTONSHOOT_VERSION
         << ": stochastic progressive photon mapping with Metropolis photon shooting (reference implementation)\n\n"
         << "commands:\n"
-        << "  render      render a glTF scene to EXR (+ PNG preview)\n"
-        << "  trace-rays  trace a .rays file, write a .hits file (notes/formats.md)\n"
-        << "  compare     error metrics of an EXR against a reference EXR\n"
-        << "  info        what a scene holds: triangles, materials, emitters, camera\n\n"
+        << "  render         render a glTF scene to EXR (+ PNG preview)\n"
+        << "  trace-rays     trace a .rays file, write a .hits file (notes/formats.md)\n"
+        << "  trace-photons  trace the photon paths of a .u file (or of a UPS pass: --write-u), write their\n"
+        << "                 deposits to a .photons file (notes/formats.md)\n"
+        << "  compare        error metrics of an EXR against a reference EXR\n"
+        << "  info           what a scene holds: triangles, materials, emitters, camera\n\n"
         << "photonshoot COMMAND --help shows a command's options, defaults and ranges.\n"
         << "exit status: 0 success, 1 failed run, 2 bad input or bad arguments\n";
     return out.str();

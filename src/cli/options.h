@@ -26,6 +26,7 @@ struct Args {
 
   // Each accessor reads an option of `values` (std::logic_error for one the
   // table says this command or method does not read) and marks it read.
+  bool given(const Option& o) const;  // on the command line (does not mark it read)
   bool has(const Option& o) const;   // given, or has a non-empty default
   bool flag(const Option& o) const;  // a flag that was given
   std::string text(const Option& o) const;
@@ -45,6 +46,8 @@ struct Args {
   int choice_index(const Option& o) const;
   const std::string& value_of(const Option& o) const;
   mutable std::set<std::string> read_;
+  std::set<std::string> given_;
+  friend Args parse_args(const std::string&, const std::vector<std::string>&, size_t);
 };
 
 // Throws InputError as listed above (`positional_count` arguments expected).

@@ -38,7 +38,8 @@ void trace_photon_path(const RenderContext& ctx, const Real* u, int max_depth, P
     Vec3 ns = ctx.scene.shading_normal(hit);
     if (!m.is_specular()) {
       OrientedNormals o = orient_normals(hit.ng, ns, wo);
-      path->deposits.push_back(PhotonDeposit{hit.p, wo, flux, shading_cosine_ratio(wo, o.ns, o.ng)});
+      path->deposits.push_back(
+          PhotonDeposit{hit.p, wo, flux, shading_cosine_ratio(wo, o.ns, o.ng), hit.triangle, int32_t(k)});
     }
     if (k + 1 == max_depth) return;
 

@@ -38,6 +38,8 @@ struct PhotonDeposit {
   // (render/shading_correction.h): photons come per geometric area, the BSDF
   // weighs light by the shading cosine. 1 on a flat triangle.
   double shading = 1.0;
+  int32_t triangle = -1;  // the triangle it landed on (notes/formats.md, "Rays and hits")
+  int32_t bounce = 0;     // the surface hit it is, 0 the first after the emitter (k of the loop)
 };
 
 struct PhotonPath {

@@ -79,6 +79,11 @@ constexpr Option text_option(const char* name, const char* value_name, const cha
                              const char* commands, const char* help) {
   return Option{name, value_name, OptionKind::text, 0, value, {}, {}, methods, commands, help};
 }
+// A row as built above, taken by other commands than render.
+constexpr Option with_commands(Option o, const char* commands) {
+  o.commands = commands;
+  return o;
+}
 constexpr Option flag_option(const char* name, MethodSet methods, const char* help) {
   return Option{name, "", OptionKind::flag, 0, "", {}, {}, methods, "render", help};
 }
@@ -140,12 +145,17 @@ inline constexpr Option median_window = number_option(
     "median filter window of the maps, odd: it needs a centre pixel (3: 3x3)");
 inline constexpr Option width = integer_option("--width", "W", 256, 1, 16384, kEveryMethod, "image width in pixels");
 inline constexpr Option height = integer_option("--height", "H", 256, 1, 16384, kEveryMethod, "image height in pixels");
-inline constexpr Option seed = integer_option("--seed", "S", 1, 0, double(1LL << 62), kTracingMethods,
-                                              "random seed: the same seed and arguments give a bit-identical image");
+inline constexpr Option seed = with_commands(
+    integer_option("--seed", "S", 1, 0, double(1LL << 62), kTracingMethods,
+                   "random seed: the same seed and arguments give a bit-identical image (trace-photons: of --write-u)"),
+    "render trace-photons");
 // Depth 0 leaves a photon path no surface to land on: SPPM needs 1.
-inline constexpr Option max_depth = number_option(
-    OptionKind::integer, "--max-depth", "D", 16, {{{kPt, 0, 1024}, {kSppmMethods, 1, 1024}}},
-    "scattering events per path at most (pt, eye and photon paths)");
+// A command without --method (trace-photons) takes the values every method
+// allows (cli/options.cpp): [1, 1024], the photon paths' range.
+inline constexpr Option max_depth = with_commands(
+    number_option(OptionKind::integer, "--max-depth", "D", 16, {{{kPt, 0, 1024}, {kSppmMethods, 1, 1024}}},
+                  "scattering events per path at most (pt, eye and photon paths; trace-photons: the layout of IN.u)"),
+    "render trace-photons");
 inline constexpr Option camera = integer_option("--camera", "N", 0, 0, 1 << 20, kEveryMethod,
                                                 "perspective camera of the scene, in node order");
 inline constexpr Option out = text_option("--out", "FILE.exr", "out/render.exr", kEveryMethod, "render",
@@ -157,10 +167,19 @@ inline constexpr Option stats = text_option("--stats", "FILE.json", "", kEveryMe
 inline constexpr Option quiet = flag_option("--quiet", kTracingMethods, "no progress line on stderr");
 inline constexpr Option diff = text_option("--diff", "FILE.exr", "", kEveryMethod, "compare",
                                            "also write |B - A| per channel as an EXR (and PNG preview)");
+inline constexpr Option write_u = with_commands(
+    integer_option("--write-u", "N", 0, 0, double(1LL << 32), kEveryMethod,
+                   "write to IN.u the vectors of the first N paths of UPS pass --pass of --seed, then trace them "
+                   "(0: read IN.u)"),
+    "trace-photons");
+inline constexpr Option pass = with_commands(
+    integer_option("--pass", "I", 1, 1, double(1LL << 40), kEveryMethod,
+                   "with --write-u: the SPPM iteration (1-based) whose UPS pass, ours' preprocessing passes included"),
+    "trace-photons");
 
 }  // namespace option
 
-inline constexpr std::array<const Option*, 31> kOptionTable = {
+inline constexpr std::array<const Option*, 33> kOptionTable = {
     &option::method,        &option::spp,           &option::iterations,        &option::seconds,
     &option::photons,       &option::alpha,         &option::radius,            &option::radius_rule,
     &option::reference,     &option::dump,          &option::exchange,          &option::normalization,
@@ -169,7 +188,7 @@ inline constexpr std::array<const Option*, 31> kOptionTable = {
     &option::k,             &option::rho_mid,       &option::median_window,     &option::width,
     &option::height,        &option::seed,          &option::max_depth,         &option::camera,
     &option::out,           &option::exposure,      &option::stats,             &option::quiet,
-    &option::diff};
+    &option::diff,          &option::write_u,       &option::pass};
 
 // A variant choice: an option's value, for the methods in `methods`.
 struct VariantChoice {
