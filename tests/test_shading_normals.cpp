@@ -435,120 +435,198 @@ TEST(ShadingNormalsRender, FlatMeshWithFaceNormalsIsBitIdentical) {
 
 // The smooth diffuse sphere ------------------------------------------------
 
-// A coarse smooth-shaded diffuse sphere (80 triangles) on a floor, before
-// a back wall, lit from one side by a square lamp; 32 x 32 pixels.
-struct DiffuseSphereScene {
-  Scene scene;
-  Camera camera;
-  DiffuseSphereScene() {
-    uint32_t floor = testing::add_material(scene, diffuse(0.4));
-    uint32_t ball = testing::add_material(scene, diffuse(0.9));
-    uint32_t lamp = testing::add_material(scene, diffuse(0.0, Rgb(12.0)));
-    testing::add_sphere(scene, 1, Real(0.5), Vec3(0, Real(0.52), 0), ball, true);
-    add_quad(scene, Vec3(-3, 0, -3), Vec3(-3, 0, 3), Vec3(3, 0, 3), Vec3(3, 0, -3), floor);
-    add_quad(scene, Vec3(-3, 0, 1), Vec3(-3, 3, 1), Vec3(3, 3, 1), Vec3(3, 0, 1), floor);  // back wall, facing -z
-    Real y = Real(1.5), x0 = Real(-1.1), x1 = Real(-0.5), z0 = Real(-0.6), z1 = Real(0.0);
-    add_quad(scene, Vec3(x0, y, z0), Vec3(x1, y, z0), Vec3(x1, y, z1), Vec3(x0, y, z1), lamp);
-    testing::pad_normals(scene);
-    camera = look_at(Vec3(0, Real(1.0), Real(-2.2)), Vec3(0, Real(0.45), 0), Vec3(0, 1, 0), 45);
-  }
+// The terminator scene (tests/smooth_scenes.h): a panel lit only by a
+// coarse smooth diffuse sphere (80 triangles) whose facet before it is lit at
+// grazing incidence; 32 x 32 pixels. Regions: the panel's pixels in
+// kBands bands across the slot, from its open end (band 0) to the lit
+// facet's edge (band 3), 0.05 in from the panel's edges (more than R_0,
+// so no disc reaches past the panel).
+constexpr int kSphereSize = 32, kBands = 4;
+
+struct Regions {
+  std::vector<int> of;  // per pixel: its band, or -1
+  std::vector<int> pixels;
 };
 
-constexpr int kSphereSize = 32, kRegion = 8, kSeeds = 4;
-
-// Per 8 x 8 region: the luminance mean over kSeeds runs and its standard error.
-struct RegionStats {
-  std::vector<double> mean, se;
-  double image_mean = 0;
-};
-
-RegionStats region_stats(const std::vector<Image>& runs) {
-  const int n = kSphereSize / kRegion;
-  RegionStats st;
-  st.mean.assign(size_t(n * n), 0);
-  st.se.assign(size_t(n * n), 0);
-  std::vector<std::vector<double>> per_run(runs.size(), std::vector<double>(size_t(n * n), 0));
-  for (size_t r = 0; r < runs.size(); ++r)
-    for (int y = 0; y < kSphereSize; ++y)
-      for (int x = 0; x < kSphereSize; ++x) {
-        const float* v = runs[r].pixel(x, y);
-        per_run[r][size_t((y / kRegion) * n + x / kRegion)] += Rgb(v[0], v[1], v[2]).luminance() / (kRegion * kRegion);
-      }
-  for (size_t i = 0; i < st.mean.size(); ++i) {
-    double m = 0, m2 = 0;
-    for (const auto& run : per_run) m += run[i] / double(runs.size());
-    for (const auto& run : per_run) m2 += (run[i] - m) * (run[i] - m);
-    st.mean[i] = m;
-    st.se[i] = std::sqrt(m2 / double(runs.size() - 1) / double(runs.size()));
-    st.image_mean += m / double(st.mean.size());
-  }
-  return st;
+Regions panel_regions(const testing::TerminatorScene& t, const Bvh& bvh) {
+  Regions r;
+  r.of.assign(size_t(kSphereSize * kSphereSize), -1);
+  r.pixels.assign(kBands, 0);
+  const Real margin = Real(0.05), L = testing::TerminatorScene::kPanelLength;
+  const Real W = testing::TerminatorScene::kPanelHalfWidth;
+  for (int y = 0; y < kSphereSize; ++y)
+    for (int x = 0; x < kSphereSize; ++x) {
+      Hit hit;
+      Ray ray = camera_ray(t.camera, kSphereSize, kSphereSize, Real(x) + Real(0.5), Real(y) + Real(0.5));
+      if (!bvh.intersect(ray, &hit) || t.scene.material_of[size_t(hit.triangle)] != t.panel) continue;
+      Vec3 rel = hit.p - t.centre;
+      double u = (dot(rel, t.up) - (t.top - L + margin)) / double(L - 2 * margin);
+      if (u < 0 || u >= 1 || std::abs(dot(rel, t.side)) > W - margin) continue;
+      int band = int(u * kBands);
+      r.of[size_t(y * kSphereSize + x)] = band;
+      ++r.pixels[size_t(band)];
+    }
+  return r;
 }
 
-const RegionStats& sphere_pt() {
+// Per band: the mean over its pixels (the red channel: the scene is grey)
+// and the standard error of that mean.
+struct RegionStats {
+  std::vector<double> mean, se;
+  double panel_mean = 0, panel_se = 0;  // over every band's pixels
+};
+
+double panel_mean(const Image& im, const Regions& regions) {
+  double sum = 0;
+  int n = 0;
+  for (size_t i = 0; i < regions.of.size(); ++i) {
+    if (regions.of[i] < 0) continue;
+    sum += im.rgb[3 * i];
+    ++n;
+  }
+  return n > 0 ? sum / n : 0.0;
+}
+
+// pt: one render of 512 paths per pixel; a band's standard error from its
+// pixels' own (render/pt/batch_standard_error.h, 16 batches each), the
+// pixels being independent.
+const RegionStats& terminator_pt() {
   static const RegionStats st = [] {
-    DiffuseSphereScene s;
-    Bvh bvh(s.scene.triangles, s.scene.degenerate);
-    EmitterTable emitters = build_emitter_table(s.scene);
-    RenderContext ctx{s.scene, bvh, emitters, s.camera, kSphereSize, kSphereSize};
-    std::vector<Image> runs;
-    for (int seed = 0; seed < kSeeds; ++seed) {
-      PathTracerSettings pt;
-      pt.spp = 128;
-      pt.seed = uint64_t(seed + 1);
-      pt.quiet = true;
-      PathTracerStats stats;
-      runs.push_back(render_path_traced(ctx, pt, &stats));
+    testing::TerminatorScene t = testing::terminator_scene();
+    Bvh bvh(t.scene.triangles, t.scene.degenerate);
+    EmitterTable emitters = build_emitter_table(t.scene);
+    RenderContext ctx{t.scene, bvh, emitters, t.camera, kSphereSize, kSphereSize};
+    Regions regions = panel_regions(t, bvh);
+    PathTracerSettings pt;
+    pt.spp = 512;
+    pt.seed = 1;
+    pt.quiet = true;
+    PathTracerStats stats;
+    Image im = render_path_traced(ctx, pt, &stats);
+    RegionStats r;
+    r.mean.assign(kBands, 0);
+    r.se.assign(kBands, 0);
+    for (size_t i = 0; i < regions.of.size(); ++i) {
+      int b = regions.of[i];
+      if (b < 0) continue;
+      r.mean[size_t(b)] += im.rgb[3 * i];
+      r.se[size_t(b)] += double(im.sigma[3 * i]) * double(im.sigma[3 * i]);
     }
-    return region_stats(runs);
+    for (int b = 0; b < kBands; ++b) {
+      r.mean[size_t(b)] /= regions.pixels[size_t(b)];
+      r.se[size_t(b)] = std::sqrt(r.se[size_t(b)]) / regions.pixels[size_t(b)];
+    }
+    r.panel_mean = panel_mean(im, regions);
+    double v = 0;
+    int n = 0;
+    for (size_t i = 0; i < regions.of.size(); ++i) {
+      if (regions.of[i] < 0) continue;
+      v += double(im.sigma[3 * i]) * double(im.sigma[3 * i]);
+      ++n;
+    }
+    r.panel_se = std::sqrt(v) / n;
+    return r;
   }();
   return st;
 }
 
-RegionStats sphere_sppm(bool correction) {
-  DiffuseSphereScene s;
-  Bvh bvh(s.scene.triangles, s.scene.degenerate);
-  EmitterTable emitters = build_emitter_table(s.scene);
-  RenderContext ctx{s.scene, bvh, emitters, s.camera, kSphereSize, kSphereSize};
+// SPPM (UPS): 8 independent runs (seeds) of 8 iterations of 50000 photons;
+// a band's standard error from the spread of its 8 run means.
+RegionStats terminator_sppm(bool correction) {
+  testing::TerminatorScene t = testing::terminator_scene();
+  Bvh bvh(t.scene.triangles, t.scene.degenerate);
+  EmitterTable emitters = build_emitter_table(t.scene);
+  RenderContext ctx{t.scene, bvh, emitters, t.camera, kSphereSize, kSphereSize};
   ctx.photon_adjoint_correction = correction;
-  std::vector<Image> runs;
-  for (int seed = 0; seed < kSeeds; ++seed) {
+  Regions regions = panel_regions(t, bvh);
+  const int runs = 8;
+  std::vector<std::vector<double>> band(runs, std::vector<double>(kBands, 0));
+  std::vector<double> means;
+  RegionStats r;
+  for (int k = 0; k < runs; ++k) {
     SppmSettings sp;
-    sp.photons_per_pass = 20000;
-    sp.initial_radius = 0.04;  // about a third of a pixel footprint on the sphere: little blur across regions
-    sp.seed = uint64_t(seed + 11);
-    SppmRenderer r(ctx, sp);
-    for (int i = 0; i < 32; ++i) r.run_iteration();
-    runs.push_back(r.image());
+    sp.photons_per_pass = 50000;
+    sp.initial_radius = 0.03;  // the panel is 0.7 long: a twentieth of a band's length
+    sp.seed = uint64_t(k + 11);
+    SppmRenderer renderer(ctx, sp);
+    for (int i = 0; i < 8; ++i) renderer.run_iteration();
+    Image im = renderer.image();
+    for (size_t i = 0; i < regions.of.size(); ++i) {
+      int b = regions.of[i];
+      if (b >= 0) band[size_t(k)][size_t(b)] += im.rgb[3 * i] / regions.pixels[size_t(b)];
+    }
+    means.push_back(panel_mean(im, regions));
   }
-  return region_stats(runs);
+  double m2 = 0;
+  for (double m : means) r.panel_mean += m / runs;
+  for (double m : means) m2 += (m - r.panel_mean) * (m - r.panel_mean);
+  r.panel_se = std::sqrt(m2 / (runs - 1) / runs);
+  r.mean.assign(kBands, 0);
+  r.se.assign(kBands, 0);
+  for (int b = 0; b < kBands; ++b) {
+    double m = 0, m2 = 0;
+    for (const auto& run : band) m += run[size_t(b)] / runs;
+    for (const auto& run : band) m2 += (run[size_t(b)] - m) * (run[size_t(b)] - m);
+    r.mean[size_t(b)] = m;
+    r.se[size_t(b)] = std::sqrt(m2 / (runs - 1) / runs);
+  }
+  return r;
 }
 
 struct Agreement {
-  double mean_ratio = 0;  // SPPM mean / PT mean
-  int regions_outside = 0;
+  double mean_ratio = 0, mean_z = 0;  // SPPM / pt over the panel's bands, and its z
+  std::vector<double> ratio, z;
   double worst_z = 0;
 };
 
-// Regions outside 4 standard errors of the difference count as disagreeing.
+// z = (SPPM - pt) / sqrt(se_SPPM^2 + se_pt^2) per band.
 Agreement agreement(const RegionStats& pt, const RegionStats& sppm) {
   Agreement a;
-  a.mean_ratio = sppm.image_mean / pt.image_mean;
+  a.mean_ratio = pt.panel_mean > 0 ? sppm.panel_mean / pt.panel_mean : 0.0;
+  double se_mean = std::sqrt(pt.panel_se * pt.panel_se + sppm.panel_se * sppm.panel_se);
+  a.mean_z = se_mean > 0 ? (sppm.panel_mean - pt.panel_mean) / se_mean : 0.0;
   for (size_t i = 0; i < pt.mean.size(); ++i) {
     double se = std::sqrt(pt.se[i] * pt.se[i] + sppm.se[i] * sppm.se[i]);
-    double z = se > 0 ? std::abs(sppm.mean[i] - pt.mean[i]) / se : 0.0;
-    a.worst_z = std::max(a.worst_z, z);
-    a.regions_outside += z > 4 ? 1 : 0;
+    a.ratio.push_back(pt.mean[i] > 0 ? sppm.mean[i] / pt.mean[i] : 0.0);
+    a.z.push_back(se > 0 ? (sppm.mean[i] - pt.mean[i]) / se : 0.0);
+    a.worst_z = std::max(a.worst_z, std::abs(a.z.back()));
   }
   return a;
 }
 
+void print_agreement(const char* what, const Agreement& a) {
+  std::printf("terminator scene, %s: SPPM / pt panel mean %.4f (z %.2f); per band (open end first) ratio/z:", what,
+              a.mean_ratio, a.mean_z);
+  for (size_t i = 0; i < a.z.size(); ++i) std::printf(" %.3f/%.2f", a.ratio[i], a.z[i]);
+  std::printf("\n");
+}
+
+// The comparison: every band and the panel's mean within 4 standard
+// errors, and that mean within 5 %. (Its standard error here is about 2 %,
+// so 1 % is not resolved by this budget; 48 runs of 8 x 50000 photons
+// against 4096 paths per pixel give 0.994 +- 0.004, notes/equations.md.)
+bool consistent(const Agreement& a) {
+  return a.worst_z < 4 && std::abs(a.mean_z) < 4 && std::abs(a.mean_ratio - 1) < 0.05;
+}
+
 TEST(ShadingNormalsRender, SmoothDiffuseSphereSppmAgreesWithPathTracer) {
-  Agreement a = agreement(sphere_pt(), sphere_sppm(true));
-  std::printf("smooth diffuse sphere, with the adjoint correction: SPPM / PT mean %.4f, regions outside 4 se %d, worst %.2f se\n",
-              a.mean_ratio, a.regions_outside, a.worst_z);
-  EXPECT_NEAR(a.mean_ratio, 1.0, 0.01);
-  EXPECT_EQ(a.regions_outside, 0);
+  Agreement a = agreement(terminator_pt(), terminator_sppm(true));
+  print_agreement("with the adjoint correction", a);
+  EXPECT_NEAR(a.mean_ratio, 1.0, 0.05);
+  EXPECT_LT(std::abs(a.mean_z), 4.0);
+  for (size_t i = 0; i < a.z.size(); ++i) EXPECT_LT(std::abs(a.z[i]), 4.0) << "band " << i;
+  EXPECT_TRUE(consistent(a));
+}
+
+// The same comparison without the correction (photons scattered as eye
+// paths): facets the terminator crosses, dark by n_s, send photons by n_g,
+// and the bands below the lit facet come out 30-40 % brighter than pt, by
+// many standard errors (measured: z 2.4, 5.2, 10.5, -0.9).
+TEST(ShadingNormalsRender, SmoothDiffuseSphereWithoutTheCorrectionDisagrees) {
+  Agreement a = agreement(terminator_pt(), terminator_sppm(false));
+  print_agreement("without the adjoint correction", a);
+  EXPECT_FALSE(consistent(a)) << "the comparison must fail without the correction";
+  EXPECT_GT(a.worst_z, 6.0);
 }
 
 // The adjoint kernel at one smooth surface: a floor whose shading normal
@@ -671,8 +749,11 @@ TEST(ShadingNormalsRender, SmoothMirrorSphereReflectsTheEmitterWhereOpticsPutsIt
 // up and to its left: the caustic falls on the floor to the right of the
 // sphere. The summed radiance of the floor pixels within 0.3 of its
 // centre, pt against SPPM (UPS), each over 4 seeds, agree within 4
-// standard errors and 8 % (measured: SPPM / pt 0.954, 1.6 standard errors;
-// the flat sphere 0.993).
+// standard errors and 8 % (measured: SPPM / pt 0.954 in luminance, 1.6
+// standard errors). That shortfall is noise: over 16 SPPM runs (8 of pt)
+// SPPM / pt is 1.012 +- 0.025 at this R_0, 0.991 +- 0.016 at R_0 0.015
+// (96 iterations), 1.009 +- 0.023 at R_0 0.06, and 0.999 +- 0.012 for the
+// flat sphere: no trend with R_0, no radius bias to resolve.
 TEST(ShadingNormalsRender, GlassSphereCausticCarriesTheSamePowerInBoth) {
   Scene scene;
   uint32_t floor = testing::add_material(scene, diffuse(0.6));
