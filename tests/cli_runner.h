@@ -51,9 +51,10 @@ inline std::string read_file_bytes(const std::string& path) {
   return s.str();
 }
 
-// A fresh directory under the build tree for one test's files.
+// A fresh directory under the build tree for one test's files: two build
+// trees (Release and ASan, or two checkouts) may run their suites at once.
 inline std::string scratch_dir(const std::string& name) {
-  std::filesystem::path p = std::filesystem::temp_directory_path() / ("photonshoot-test-" + name);
+  std::filesystem::path p = std::filesystem::path(PHOTONSHOOT_TEST_DATA_DIR) / "scratch" / name;
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
   return p.string();
