@@ -71,7 +71,12 @@ add_test(NAME IncludeOrder COMMAND bash ${CMAKE_SOURCE_DIR}/tests/include_order.
 # No tracked file outside notes/results/ names a path outside the repository.
 add_test(NAME StandaloneCheck COMMAND bash ${CMAKE_SOURCE_DIR}/tests/standalone_check.sh ${CMAKE_SOURCE_DIR})
 
-# Tools for the tests' scripts (tests/pixel_hashes.sh): never run by ctest.
+# The golden runs' stage outputs against their committed hashes
+# (tests/golden/, notes/formats.md "Golden runs"; make golden rewrites them).
+add_test(NAME GoldenRuns COMMAND bash ${CMAKE_SOURCE_DIR}/tests/golden/check_golden.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(GoldenRuns PROPERTIES TIMEOUT 300)
+
+# Tools for the tests' scripts (tests/pixel_hashes.sh, tests/golden/): never run by ctest.
 add_executable(pixel_hash tests/tools/pixel_hash.cpp)
 target_link_libraries(pixel_hash PRIVATE photonshoot_core)
 

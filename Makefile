@@ -4,6 +4,8 @@
 #   make asan    the whole test suite under AddressSanitizer + UBSan
 #   make bench   benchmarks (figures printed, never asserted)
 #   make scenes  regenerate scenes/*.gltf from scenes/generate_scenes.cpp
+#   make golden  rerun the golden runs, rewrite tests/golden/golden.expected
+#                (their files in $(OUT)/golden/; notes/formats.md, "Golden runs")
 
 BUILD     ?= build
 ASAN      ?= build-asan
@@ -12,7 +14,7 @@ OUT       ?= out
 PACKAGES  := g++ make cmake pkg-config libtinygltf-dev libopenexr-dev libgtest-dev libstb-dev
 BIN       := $(BUILD)/photonshoot
 
-.PHONY: all deps build run test asan bench scenes clean
+.PHONY: all deps build run test asan bench scenes golden clean
 
 all: build
 
@@ -54,6 +56,12 @@ bench: build
 
 scenes: build
 	$(BUILD)/generate_scenes scenes
+
+# A change that moves a golden hash says why in its commit message.
+golden: build
+	bash tests/golden/make_golden.sh $(BUILD) $(OUT)/golden > tests/golden/golden.expected.tmp
+	mv tests/golden/golden.expected.tmp tests/golden/golden.expected
+	@echo "make golden: $$(wc -l < tests/golden/golden.expected) stage outputs hashed into tests/golden/golden.expected"
 
 clean:
 	rm -rf $(BUILD) $(ASAN)

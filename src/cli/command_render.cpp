@@ -11,7 +11,6 @@
 #include "geometry/bvh.h"
 #include "image/exr_io.h"
 #include "image/png_preview.h"
-#include "maps/map_dump.h"
 #include "render/eyelight.h"
 #include "render/pt/path_tracer.h"
 #include "scene/emitters.h"
@@ -64,6 +63,9 @@ RenderFiles check_render_files(const Args& args, const std::string& scene_path) 
       outputs.push_back({"the convergence CSV of --reference", output_stem(f.out) + ".convergence.csv"});
     }
     if (args.has(option::dump)) f.dump = args.text(option::dump);
+    if (args.integer(option::dump_every) > 0 && f.dump.empty())
+      throw InputError("--dump-every " + std::to_string(args.integer(option::dump_every)) +
+                       " needs --dump DIR (where the dumps go)");
   }
   if (args.has(option::stats)) {
     f.stats = args.text(option::stats);
@@ -72,18 +74,6 @@ RenderFiles check_render_files(const Args& args, const std::string& scene_path) 
   check_outputs(inputs, outputs);
   if (!f.dump.empty()) check_output_directory({"--dump", f.dump});
   return f;
-}
-
-// --dump DIR after the image (a failing dump never loses the render); its
-// message names the option.
-void write_dumps(const SppmRenderer& renderer, int width, int height, const std::string& dir) {
-  try {
-    dump_sppm_state(renderer, width, height, dir);
-    if (renderer.maps()) dump_importance_maps(*renderer.maps(), dir);
-    dump_photon_distribution(renderer.photons_per_pixel(), width, height, dir + "/photon_distribution");
-  } catch (const RunError& e) {
-    throw RunError("--dump " + dir + ": " + e.what());
-  }
 }
 
 // What pt and the SPPM methods share, read once.
@@ -149,6 +139,8 @@ MethodResult render_sppm(const RenderContext& ctx, const Args& args, const PathO
     throw InputError("--iterations 0 needs a time limit (--seconds T > 0), or the render never ends");
   run.quiet = path.quiet;
   run.checkpoint_prefix = output_stem(args.text(option::out));
+  run.dump_every = args.integer(option::dump_every);
+  if (args.has(option::dump)) run.dump_dir = args.text(option::dump);
   Image reference;
   if (args.has(option::reference)) {
     const std::string& reference_path = args.text(option::reference);
@@ -244,7 +236,8 @@ int run_render(const Args& args) {
     stats.add("parameters", params).add("counters", result.counters).add("timings", result.timings);
     write_file_atomically(files.stats, stats.str() + "\n");
   }
-  if (result.sppm && !files.dump.empty()) write_dumps(*result.sppm, width, height, files.dump);
+  // --dump DIR after the image (a failing dump never loses the render).
+  if (result.sppm && !files.dump.empty()) dump_sppm_run(*result.sppm, files.dump);
   std::printf("wrote %s and %s (%dx%d, %s, %.2f s)\n", files.out.c_str(), files.png.c_str(), width, height,
               method.c_str(), render_seconds);
   if (signal) {

@@ -5,6 +5,7 @@
 
 #include "image/exr_io.h"
 #include "image/metrics.h"
+#include "sppm/sppm_dump.h"
 #include "util/atomic_file.h"
 #include "util/deadline.h"
 #include "util/interrupt.h"
@@ -25,6 +26,12 @@ void write_convergence_row(AtomicFile& csv, const SppmRenderer& renderer, const 
 }
 
 }  // namespace
+
+std::string iteration_dump_dir(const std::string& dir, int64_t i) {
+  char name[32];
+  std::snprintf(name, sizeof name, "/iter-%04lld", (long long)i);
+  return dir + name;
+}
 
 double run_progressive(SppmRenderer& renderer, const ProgressiveRunSettings& settings) {
   // Written to a temporary file beside the target, renamed at the end of
@@ -62,6 +69,8 @@ double run_progressive(SppmRenderer& renderer, const ProgressiveRunSettings& set
       std::snprintf(name, sizeof name, ".iter%04lld.exr", (long long)i);
       write_exr(settings.checkpoint_prefix + name, image);
     }
+    if (settings.dump_every > 0 && i % settings.dump_every == 0)
+      dump_sppm_run(renderer, iteration_dump_dir(settings.dump_dir, i));
   }
   // The last iteration ends the curve even when it is no checkpoint (a
   // time budget rarely ends on a power of two).

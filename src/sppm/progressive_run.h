@@ -20,12 +20,16 @@ struct ProgressiveRunSettings {
   double seconds = option_default<double>(option::seconds);
   const Image* reference = nullptr;  // with it: checkpoints
   std::string checkpoint_prefix;     // "<dir>/<stem>": writes <prefix>.convergence.csv, <prefix>.iter0004.exr
+  // --dump-every K with --dump DIR: after every K-th iteration the run's
+  // dumps into DIR/iter-NNNN (sppm/sppm_dump.h); 0: none during the run.
+  int64_t dump_every = option_default<int64_t>(option::dump_every);
+  std::string dump_dir;
   bool quiet = false;
 };
 
 // Runs until a limit is reached or, after at least one iteration, an
 // interrupt was caught (util/interrupt.h); returns the render seconds (time
-// spent in iterations, not in checkpoint evaluation). A time budget is also
+// spent in iterations, not in checkpoints or dumps). A time budget is also
 // passed down to the photon passes, which end early when it is spent.
 // The CSV and the checkpoint images are written whole or not at all
 // (util/atomic_file.h).
@@ -33,5 +37,9 @@ double run_progressive(SppmRenderer& renderer, const ProgressiveRunSettings& set
 
 // Checkpoint iterations: 1, 2, 4, 8, ...
 inline bool is_checkpoint(int64_t i) { return i > 0 && (i & (i - 1)) == 0; }
+
+// The directory of iteration i's dump under DIR: DIR/iter-0001, ...
+// (at least four digits).
+std::string iteration_dump_dir(const std::string& dir, int64_t i);
 
 }  // namespace ps

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "image/exr_io.h"
+#include "maps/map_dump.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
 
@@ -60,6 +61,17 @@ void dump_sppm_state(const SppmRenderer& renderer, int width, int height, const 
     flux_chain.metadata.emplace_back("image_scale", scale);
     flux_chain.metadata.emplace_back("photon_paths", std::to_string(renderer.photon_paths()));
     write_exr(dir + "/flux_chain.exr", flux_chain);
+  }
+}
+
+void dump_sppm_run(const SppmRenderer& renderer, const std::string& dir) {
+  try {
+    dump_sppm_state(renderer, renderer.width(), renderer.height(), dir);
+    if (renderer.maps()) dump_importance_maps(*renderer.maps(), dir);
+    dump_photon_distribution(renderer.photons_per_pixel(), renderer.width(), renderer.height(),
+                             dir + "/photon_distribution");
+  } catch (const RunError& e) {
+    throw RunError("--dump " + dir + ": " + e.what());
   }
 }
 

@@ -84,6 +84,8 @@ class SppmRenderer {
   Image image() const;
 
   int64_t iterations() const { return iteration_; }
+  int width() const { return ctx_.width; }
+  int height() const { return ctx_.height; }
   // N_paths: every recorded photon path, those that hit nothing included.
   uint64_t photon_paths() const { return N_paths_; }
   double initial_radius() const { return R0_; }

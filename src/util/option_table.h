@@ -109,6 +109,9 @@ inline constexpr Option reference = text_option(
 inline constexpr Option dump = text_option(
     "--dump", "DIR", "", kSppmMethods, "render",
     "dump the last iteration's hit points and per-pixel statistics, for ours its maps (notes/formats.md)");
+inline constexpr Option dump_every = integer_option(
+    "--dump-every", "K", 0, 0, double(1LL << 40), kSppmMethods,
+    "with --dump DIR: also dump after every K-th iteration into DIR/iter-NNNN (0: the last only)");
 inline constexpr Option exchange = choice_option(
     "--exchange", "RULE", {"paper", "mh"}, "mh", kChainMethods,
     "replica exchange: mh (accepted with min(1, F(y)/F(x)): keeps F) or paper (a visible uniform path becomes the "
@@ -160,11 +163,11 @@ inline constexpr Option diff = text_option("--diff", "FILE.exr", "", kEveryMetho
 
 }  // namespace option
 
-inline constexpr std::array<const Option*, 31> kOptionTable = {
+inline constexpr std::array<const Option*, 32> kOptionTable = {
     &option::method,        &option::spp,           &option::iterations,        &option::seconds,
     &option::photons,       &option::alpha,         &option::radius,            &option::radius_rule,
-    &option::reference,     &option::dump,          &option::exchange,          &option::normalization,
-    &option::rapt_share,    &option::paper,
+    &option::reference,     &option::dump,          &option::dump_every,        &option::exchange,
+    &option::normalization, &option::rapt_share,    &option::paper,
     &option::initial_state, &option::preprocess_passes, &option::visibility_radius, &option::delta,
     &option::k,             &option::rho_mid,       &option::median_window,     &option::width,
     &option::height,        &option::seed,          &option::max_depth,         &option::camera,

@@ -1,0 +1,222 @@
+// The random streams of notes/formats.md, "Random streams": the generator
+// against published reference outputs, and each stage's seeding as the
+// notes state it, rebuilt here from the notes and compared with what the
+// stage drew (the golden runs, tests/golden/, rest on both).
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <vector>
+
+#include "cornell_fixture.h"
+#include "math/rng.h"
+#include "metropolis/mutation.h"
+#include "render/bsdf.h"
+#include "render/pt/path_tracer.h"
+#include "sppm/eye_pass.h"
+#include "sppm/metropolis_shooter.h"
+#include "sppm/path_targets.h"
+#include "sppm/photon_gather.h"
+#include "sppm/photon_path.h"
+#include "sppm/uniform_photon_pass.h"
+
+namespace ps {
+namespace {
+
+using testing::cornell;
+
+// The stream tags of the notes, spelled as the notes spell them: ASCII
+// bytes read as a big-endian number.
+uint64_t ascii_tag(const char* s) {
+  uint64_t v = 0;
+  for (; *s; ++s) v = (v << 8) | uint64_t(uint8_t(*s));
+  return v;
+}
+
+bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// pcg32-demo of pcg-c-basic (O'Neill), pcg32_srandom_r(&rng, 42u, 54u),
+// round 1, "32bit:" line (also pcg-cpp's test-high/expected/check-pcg32.out).
+TEST(RandomStreams, Pcg32MatchesThePublishedReferenceOutputsForSeed42Stream54) {
+  Rng rng(42, 54);
+  const uint32_t published[6] = {0xa15c02b7u, 0x7b47f409u, 0xba1d3330u, 0x83d2f293u, 0xbfa4784bu, 0xcbed606eu};
+  for (uint32_t expect : published) EXPECT_EQ(rng.next_u32(), expect);
+}
+
+// uniform(): the top 24 bits times 2^-24; uniform_double(): two outputs,
+// the first the high word, the top 53 of the 64 bits times 2^-53.
+TEST(RandomStreams, FloatsAreMadeFromTheTopBitsOfTheOutputsAsTheNotesSay) {
+  Rng a(42, 54);
+  EXPECT_EQ(a.uniform(), float(0xa15c02) / 16777216.0f);
+  EXPECT_EQ(a.uniform(), float(0x7b47f4) / 16777216.0f);
+  EXPECT_EQ(a.uniform(), float(0xba1d33) / 16777216.0f);  // odd: the 24th bit counts
+  Rng b(42, 54);
+  const uint64_t bits = (uint64_t(0xa15c02b7u) << 32 | 0x7b47f409u) >> 11;
+  EXPECT_EQ(b.uniform_double(), double(bits) / 9007199254740992.0);
+  EXPECT_EQ(b.next_u32(), 0xba1d3330u);  // it took exactly two outputs
+  // The largest output gives the largest float below 1, never 1.
+  EXPECT_LT(float(0xffffffu) * 0x1p-24f, 1.0f);
+}
+
+// mix_seed(a, b) = SplitMix64's finalizer of a * 0x9E3779B97F4A7C15 + b +
+// 0x632BE59BD9B4E019: with b cancelling the constant it is the k-th output
+// of SplitMix64 seeded with 0 (Vigna's splitmix64.c), published values.
+TEST(RandomStreams, MixSeedIsTheSplitMix64FinalizerWithThePublishedOutputs) {
+  const uint64_t cancel = 0 - 0x632BE59BD9B4E019ULL;
+  EXPECT_EQ(mix_seed(1, cancel), 0xE220A8397B1DCDAFULL);
+  EXPECT_EQ(mix_seed(2, cancel), 0x6E789E6AA1B965F4ULL);
+  EXPECT_EQ(mix_seed(3, cancel), 0x06C45D188009454FULL);
+}
+
+// Eye pass, iteration i, pixel p = y W + x: Rng(mix_seed(seed, i), p), its
+// first two uniform() the jitter (x + jx, y + jy). A first hit on a
+// diffuse surface is the hit point, so the jitter shows in its position.
+TEST(RandomStreams, EyePassJitterComesFromTheDocumentedPixelStream) {
+  const RenderContext& ctx = cornell().ctx;
+  const uint64_t seed = 7;
+  for (int64_t iteration : {1, 2}) {
+    const EyePass pass = trace_eye_pass(ctx, seed, iteration, 16);
+    int checked = 0;
+    for (int y = 0; y < ctx.height; ++y) {
+      for (int x = 0; x < ctx.width; ++x) {
+        const uint64_t p = uint64_t(y) * uint64_t(ctx.width) + uint64_t(x);
+        Rng rng(mix_seed(seed, uint64_t(iteration)), p);
+        const Real jx = rng.uniform(), jy = rng.uniform();
+        Hit hit;
+        if (!ctx.bvh.intersect(camera_ray(ctx.camera, ctx.width, ctx.height, Real(x) + jx, Real(y) + jy), &hit))
+          continue;
+        if (ctx.scene.material(hit.triangle).is_specular()) continue;
+        const int32_t j = pass.hit_point_of_pixel[p];
+        ASSERT_GE(j, 0);
+        const Vec3& q = pass.hit_points[size_t(j)].p;
+        EXPECT_TRUE(same_bits(q.x, hit.p.x) && same_bits(q.y, hit.p.y) && same_bits(q.z, hit.p.z))
+            << "iteration " << iteration << " pixel " << x << "," << y;
+        ++checked;
+      }
+    }
+    EXPECT_GT(checked, ctx.width * ctx.height / 2);
+  }
+}
+
+// Path tracer: Rng(seed, p) with the run seed unmixed; the spp paths of a
+// pixel follow one another in that one stream, each starting with its jitter.
+TEST(RandomStreams, PathTracerPixelsDrawFromOneUnmixedStreamEach) {
+  const RenderContext& ctx = cornell().ctx;
+  PathTracerSettings s;
+  s.spp = 2;
+  s.max_depth = 4;
+  s.seed = 7;
+  s.quiet = true;
+  PathTracerStats stats;
+  const Image image = render_path_traced(ctx, s, &stats);
+  for (int y = 0; y < ctx.height; y += 5) {
+    for (int x = 0; x < ctx.width; x += 3) {
+      Rng rng(s.seed, uint64_t(y) * uint64_t(ctx.width) + uint64_t(x));
+      Rgb sum;
+      for (int k = 0; k < s.spp; ++k) {
+        const Real jx = rng.uniform(), jy = rng.uniform();
+        sum += path_radiance(ctx, camera_ray(ctx.camera, ctx.width, ctx.height, Real(x) + jx, Real(y) + jy), s, rng,
+                             &stats);
+      }
+      const Rgb mean = sum / double(s.spp);
+      EXPECT_EQ(image.pixel(x, y)[0], float(mean.r)) << x << "," << y;
+      EXPECT_EQ(image.pixel(x, y)[2], float(mean.b)) << x << "," << y;
+    }
+  }
+}
+
+// The hit points of iteration 1 and their kd-tree at one radius.
+struct Gather {
+  EyePass eye;
+  HitPointKdTree tree;
+  Gather(const RenderContext& ctx, Real radius) : eye(trace_eye_pass(ctx, 7, 1, 16)) {
+    std::vector<Vec3> positions;
+    for (const HitPoint& hp : eye.hit_points) positions.push_back(hp.p);
+    tree.build(positions, std::vector<Real>(positions.size(), radius));
+  }
+};
+
+// UPS pass of iteration i: one Rng(mix_seed(seed ^ tag("photons"), i), 0);
+// path k takes the uniform() draws k D .. k D + D - 1 as its u.
+TEST(RandomStreams, UniformPassPathsTakeConsecutiveVectorsOfTheDocumentedPassStream) {
+  const RenderContext& ctx = cornell().ctx;
+  const Gather g(ctx, Real(0.1));
+  const int max_depth = 16, paths = 60;
+  const int64_t iteration = 2;
+  PhotonSums pass, rebuilt;
+  pass.reset(g.eye.hit_points.size());
+  rebuilt.reset(g.eye.hit_points.size());
+  UniformPassCounters counters;
+  uniform_photon_pass(ctx, 7, iteration, paths, max_depth, g.eye.hit_points, g.tree, Real(0.1), &pass, &counters);
+
+  Rng rng(mix_seed(7 ^ ascii_tag("photons"), uint64_t(iteration)), 0);
+  std::vector<Real> u(size_t(photon_path_dimension(max_depth)));
+  PhotonPath path;
+  for (int k = 0; k < paths; ++k) {
+    for (Real& v : u) v = rng.uniform();
+    trace_photon_path(ctx, u.data(), max_depth, &path);
+    record_photon_path(path, 1.0, g.eye.hit_points, g.tree, ctx.scene, &rebuilt);
+  }
+  double counted = 0;
+  for (size_t j = 0; j < pass.M.size(); ++j) {
+    EXPECT_EQ(pass.M[j], rebuilt.M[j]) << j;
+    EXPECT_EQ(pass.phi[j].r, rebuilt.phi[j].r) << j;
+    counted += pass.M[j];
+  }
+  EXPECT_GT(counted, 0);  // the comparison saw photons
+}
+
+// The chain (rapt, ours): one Rng(mix_seed(seed, tag("chain")), 0) for the
+// whole run. Its first state is the first visible D-vector drawn from it;
+// the first step then draws the next D numbers as its uniform companion y,
+// and (y invisible) mutates the state with the stream's next 3 D outputs
+// and draws U for the acceptance. The state after the step is recorded: its
+// photons must be the pass's.
+TEST(RandomStreams, ChainStartsFromTheFirstVisibleVectorOfTheDocumentedChainStream) {
+  const RenderContext& ctx = cornell().ctx;
+  const Real radius(0.004);
+  const Gather g(ctx, radius);
+  const int max_depth = 16;
+  MetropolisSettings settings;
+  settings.exchange = ExchangeRule::paper;  // a visible y becomes the state, no draw
+  MetropolisShooter shooter(ctx, PhotonShooting::rapt, settings, max_depth, 7);
+  PhotonSums pass, rebuilt;
+  pass.reset(g.eye.hit_points.size());
+  rebuilt.reset(g.eye.hit_points.size());
+  shooter.run_pass(1, 1, g.eye.hit_points, g.tree, radius, &pass);
+
+  Rng rng(mix_seed(7, ascii_tag("chain")), 0);
+  const size_t D = size_t(photon_path_dimension(max_depth));
+  std::vector<Real> x(D), y(D), mutated(D);
+  PhotonPath path;
+  auto visible = [&](const std::vector<Real>& u) {
+    trace_photon_path(ctx, u.data(), max_depth, &path);
+    return visible_under_gather_radii(path, g.eye.hit_points, g.tree);
+  };
+  uint64_t tries = 0;
+  do {
+    for (Real& v : x) v = rng.uniform();
+    ++tries;
+  } while (!visible(x));
+  EXPECT_EQ(shooter.counters().initialization_candidates, tries);
+  for (Real& v : y) v = rng.uniform();
+  const std::vector<Real>* state = &x;
+  if (visible(y)) {
+    state = &y;
+  } else {
+    mutate_primary_sample(rng, kInitialMutationSize, x.data(), mutated.data(), D);
+    rng.uniform_double();  // the acceptance test: RAPT's F is 0 or 1, so it decides nothing
+    if (visible(mutated)) state = &mutated;
+  }
+  trace_photon_path(ctx, state->data(), max_depth, &path);
+  record_photon_path(path, 1.0, g.eye.hit_points, g.tree, ctx.scene, &rebuilt);
+  double counted = 0;
+  for (size_t j = 0; j < pass.M.size(); ++j) {
+    EXPECT_EQ(pass.M[j], rebuilt.M[j]) << j;
+    EXPECT_EQ(pass.phi[j].g, rebuilt.phi[j].g) << j;
+    counted += pass.M[j];
+  }
+  EXPECT_GT(counted, 0);
+}
+
+}  // namespace
+}  // namespace ps
