@@ -53,7 +53,7 @@ TEST(Options, AnOptionTheMethodDoesNotReadIsRefusedNamingOptionAndMethod) {
   const std::vector<Case> cases = {
       {"--method pt --photons 7 --exchange mh --delta 0.9", "--photons", "pt"},
       {"--spp 2 --iterations 3", "--iterations", "pt"},  // pt is the default method
-      {"--method pt --spp 2 --reference x.exr", "--reference", "pt"},
+      {"--method pt --spp 2 --dump d", "--dump", "pt"},
       {"--method ups --iterations 1 --photons 100 --exchange mh", "--exchange", "ups"},
       {"--method ups --iterations 1 --photons 100 --spp 2", "--spp", "ups"},
       {"--method rapt --iterations 1 --photons 100 --normalization running", "--normalization", "rapt"},
@@ -138,7 +138,7 @@ TEST(Options, HeaderAndStatsRecordExactlyTheOptionsTheMethodReads) {
   std::set<std::string> tracing = every;
   tracing.insert({"seed", "max-depth", "quiet"});
   std::set<std::string> pt = tracing, ups = tracing;
-  pt.insert("spp");
+  pt.insert({"spp", "seconds", "reference"});
   ups.insert({"iterations", "seconds", "photons", "alpha", "radius", "radius-rule", "reference", "dump", "visibility-radius"});
   std::set<std::string> rapt = ups;
   rapt.insert({"exchange", "initial-state", "paper"});

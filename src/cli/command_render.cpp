@@ -14,6 +14,7 @@
 #include "maps/map_dump.h"
 #include "render/eyelight.h"
 #include "render/pt/path_tracer.h"
+#include "render/pt/path_tracing_rounds.h"
 #include "scene/emitters.h"
 #include "scene/gltf_reader.h"
 #include "sppm/progressive_run.h"
@@ -58,13 +59,11 @@ RenderFiles check_render_files(const Args& args, const std::string& scene_path) 
   f.png = preview_path_for(f.out);
   std::vector<NamedPath> inputs = {{"the scene", scene_path}};
   std::vector<NamedPath> outputs = {{"--out", f.out}, {"the PNG preview of --out", f.png}};
-  if (args.method & kSppmMethods) {
-    if (args.has(option::reference)) {
-      inputs.push_back({"--reference", args.text(option::reference)});
-      outputs.push_back({"the convergence CSV of --reference", output_stem(f.out) + ".convergence.csv"});
-    }
-    if (args.has(option::dump)) f.dump = args.text(option::dump);
+  if ((args.method & kTracingMethods) && args.has(option::reference)) {
+    inputs.push_back({"--reference", args.text(option::reference)});
+    outputs.push_back({"the convergence CSV of --reference", output_stem(f.out) + ".convergence.csv"});
   }
+  if ((args.method & kSppmMethods) && args.has(option::dump)) f.dump = args.text(option::dump);
   if (args.has(option::stats)) {
     f.stats = args.text(option::stats);
     outputs.push_back({"--stats", f.stats});
@@ -97,17 +96,42 @@ PathOptions path_options_from(const Args& args) {
   return {uint64_t(args.integer(option::seed)), int(args.integer(option::max_depth)), args.flag(option::quiet)};
 }
 
+// --reference: the image the convergence CSV is measured against, as large as the render.
+bool read_reference(const Args& args, const RenderContext& ctx, Image* reference) {
+  if (!args.has(option::reference)) return false;
+  const std::string& reference_path = args.text(option::reference);
+  *reference = read_exr(reference_path);
+  if (reference->width != ctx.width || reference->height != ctx.height)
+    throw InputError(reference_path + ": reference is " + std::to_string(reference->width) + "x" +
+                     std::to_string(reference->height) + ", the render " + std::to_string(ctx.width) + "x" +
+                     std::to_string(ctx.height));
+  const std::string bad = first_non_finite_pixel(*reference);
+  if (!bad.empty()) throw InputError(reference_path + ": --reference " + bad + "; errors against it would be NaN");
+  return true;
+}
+
+// Rounds of --spp paths per pixel, one without --seconds (render/pt/path_tracing_rounds.h).
 MethodResult render_pt(const RenderContext& ctx, const Args& args, const PathOptions& path) {
   PathTracerSettings pt;
   pt.spp = int(args.integer(option::spp));
   pt.max_depth = path.max_depth;
   pt.seed = path.seed;
   pt.quiet = path.quiet;
+  PathTracingRounds run;
+  run.seconds = args.real(option::seconds);
+  Image reference;
+  if (read_reference(args, ctx, &reference)) run.reference = &reference;
+  run.convergence_csv = output_stem(args.text(option::out)) + ".convergence.csv";
   PathTracerStats s;
   MethodResult r;
-  r.image = render_path_traced(ctx, pt, &s);
+  int64_t rounds = 0;
+  double seconds = 0;
+  r.image = render_path_traced_rounds(ctx, pt, run, &s, &rounds, &seconds);
   r.stage = "path tracing";
+  r.counters.add("iterations", uint64_t(rounds)).add("paths_per_pixel", uint64_t(rounds) * uint64_t(pt.spp));
   r.counters.add("camera_rays", s.camera_rays).add("extension_rays", s.extension_rays).add("shadow_rays", s.shadow_rays);
+  r.image.metadata.insert(r.image.metadata.begin(), {{"iterations_run", std::to_string(rounds)},
+                                                     {"paths_per_pixel", std::to_string(rounds * pt.spp)}});
   return r;
 }
 
@@ -150,17 +174,7 @@ MethodResult render_sppm(const RenderContext& ctx, const Args& args, const PathO
   run.quiet = path.quiet;
   run.checkpoint_prefix = output_stem(args.text(option::out));
   Image reference;
-  if (args.has(option::reference)) {
-    const std::string& reference_path = args.text(option::reference);
-    reference = read_exr(reference_path);
-    if (reference.width != ctx.width || reference.height != ctx.height)
-      throw InputError(reference_path + ": reference is " + std::to_string(reference.width) + "x" +
-                       std::to_string(reference.height) + ", the render " + std::to_string(ctx.width) + "x" +
-                       std::to_string(ctx.height));
-    const std::string bad = first_non_finite_pixel(reference);
-    if (!bad.empty()) throw InputError(reference_path + ": --reference " + bad + "; errors against it would be NaN");
-    run.reference = &reference;
-  }
+  if (read_reference(args, ctx, &reference)) run.reference = &reference;
 
   MethodResult r;
   r.sppm = std::make_unique<SppmRenderer>(ctx, sppm);

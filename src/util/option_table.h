@@ -90,11 +90,12 @@ inline constexpr Option method = choice_option(
     "--method", "NAME", kMethodNames, "pt", kEveryMethod,
     "pt (path-traced reference); SPPM with ups (uniform photon shooting), rapt, or ours (the paper's method); "
     "eyelight (preview)");
-inline constexpr Option spp = integer_option("--spp", "N", 16, 1, 1 << 24, kPt, "paths per pixel");
+inline constexpr Option spp = integer_option("--spp", "N", 16, 1, 1 << 24, kPt,
+                                          "paths per pixel (with --seconds: per round, rounds until the budget)");
 inline constexpr Option iterations = integer_option("--iterations", "N", 16, 0, double(1LL << 40), kSppmMethods,
                                                     "iterations (eye pass + photon pass each); 0: until --seconds");
-inline constexpr Option seconds = real_option("--seconds", "T", 0, 0, 1e9, kSppmMethods,
-                                              "stop after T seconds of rendering (0: no time limit)");
+inline constexpr Option seconds = real_option("--seconds", "T", 0, 0, 1e9, kTracingMethods,
+                                              "stop after T seconds of rendering (0: no time limit; pt: one round)");
 inline constexpr Option photons = integer_option("--photons", "N", 50000, 1, double(1LL << 32), kSppmMethods,
                                                  "photon paths per pass (paper: Door 200K, Dark Room 100K, Cornell 50K)");
 inline constexpr Option alpha = real_option("--alpha", "A", 0.7, 1e-6, 1, kSppmMethods,
@@ -104,8 +105,8 @@ inline constexpr Option radius = real_option("--radius", "R", 0, 0, 1e30, kSppmM
 inline constexpr Option radius_rule = choice_option("--radius-rule", "RULE", {"kz", "ppm"}, "kz", kSppmMethods,
                                                     "kz (Eq. (13), as the paper renders) or ppm (Eq. (2))");
 inline constexpr Option reference = text_option(
-    "--reference", "REF.exr", "", kSppmMethods, "render",
-    "write RMSE/relMSE per checkpoint (iterations 1, 2, 4, ...) to OUT.convergence.csv");
+    "--reference", "REF.exr", "", kTracingMethods, "render",
+    "write RMSE/relMSE per checkpoint (iterations, pt: rounds, 1, 2, 4, ...) to OUT.convergence.csv");
 inline constexpr Option dump = text_option(
     "--dump", "DIR", "", kSppmMethods, "render",
     "dump the last iteration's hit points and per-pixel statistics, for ours its maps (notes/formats.md)");
