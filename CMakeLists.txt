@@ -68,6 +68,10 @@ set_tests_properties(CornellReference32 PROPERTIES FIXTURES_SETUP cornell_refere
 # Every #include of src/ runs down the layers of notes/design.md ("Layers").
 add_test(NAME IncludeOrder COMMAND bash ${CMAKE_SOURCE_DIR}/tests/include_order.sh ${CMAKE_SOURCE_DIR})
 
+# The experiment tables' logic (summarize.sh, sweep_summary.sh) on made-up runs
+# with answers known by hand; no renderer, about a second.
+add_test(NAME ExperimentTables COMMAND bash ${CMAKE_SOURCE_DIR}/tests/experiments/summary_check.sh)
+
 # No tracked file outside notes/results/ names a path outside the repository.
 add_test(NAME StandaloneCheck COMMAND bash ${CMAKE_SOURCE_DIR}/tests/standalone_check.sh ${CMAKE_SOURCE_DIR})
 

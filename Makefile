@@ -65,10 +65,23 @@ clean:
 #   make experiments-scaled the experiment at a sixteenth of pixels, photons and
 #                           time, into notes/results/scaled/ (about 65 min)
 #   make experiments-quick  the same pipeline, small, into notes/results/quick/ (minutes)
+#   make experiments-sweep  each method at 9 settings (photons per pass x R_0) on the
+#                           Door and the Dark Room, into notes/results/$(VARIANT)/sweep.csv
+#                           and sweep_best.md (scaled: 10.1 h in all; run it in parts:
+#                           SCENES=door, SEEDS=1, METHODS="ups rapt"; it resumes)
+#   make experiments-sweep-plan  the sweep's runs still to do and their machine time
+#   make experiments-hard-door   the Door opened 3 degrees, every method, 3 seeds at
+#                           the longest Door budget, into notes/results/$(VARIANT)/hard_door/
+#                           (scaled: 1.1 h of runs and an 8 min reference)
+# VARIANT is scaled unless given (quick: the same in minutes, as a check).
+# Runs resume: a finished run is kept, so each target can be stopped and rerun.
 # Only these targets install the plotting and image tools.
 EXPERIMENT_PACKAGES := gnuplot-nox imagemagick fonts-dejavu-core
 
-.PHONY: experiment-deps references experiments experiments-quick references-scaled experiments-scaled sppm-bias
+VARIANT ?= scaled
+
+.PHONY: experiment-deps references experiments experiments-quick references-scaled experiments-scaled sppm-bias \
+        experiments-sweep experiments-sweep-plan experiments-hard-door
 
 experiment-deps:
 	@$(MAKE) --no-print-directory deps PACKAGES="$(PACKAGES) $(EXPERIMENT_PACKAGES)"
@@ -86,7 +99,17 @@ experiments-scaled: build experiment-deps
 	PHOTONSHOOT=$(BIN) JOBS=$(JOBS) bash tests/experiments/run_experiments.sh scaled
 
 experiments-quick: build experiment-deps
+	rm -rf notes/results/quick/runs
 	PHOTONSHOOT=$(BIN) JOBS=$(JOBS) bash tests/experiments/run_experiments.sh quick
+
+experiments-sweep: build experiment-deps
+	PHOTONSHOOT=$(BIN) JOBS=$(JOBS) bash tests/experiments/sweep.sh $(VARIANT)
+
+experiments-sweep-plan: build
+	PHOTONSHOOT=$(BIN) JOBS=$(JOBS) DRY_RUN=1 bash tests/experiments/sweep.sh $(VARIANT)
+
+experiments-hard-door: build experiment-deps
+	PHOTONSHOOT=$(BIN) GENERATE_SCENES=$(BUILD)/generate_scenes JOBS=$(JOBS) bash tests/experiments/hard_door.sh $(VARIANT)
 
 # SPPM's own bias against iterations (issue 12, notes/sppm_bias.md): UPS
 # against the path tracer on the three scenes, the Door's edges at 128x72

@@ -1,65 +1,74 @@
 #!/usr/bin/env bash
-# A check of notes/results.md's break-even argument: the same Door with the
-# door opened 3 degrees instead of 17, so that UPS's visible share falls to
-# the paper's (about 1.4 % under r_vis at 160x120, the paper's 1.2-1.5 %).
-# The scaled variant's settings (160x120, 12.5K photons per pass), one seed,
-# equal time; the reference a path tracer. The methods: ups, the defaults
-# of rapt and ours (ours-mh) and, beside them, the published choices
-# (rapt-paper, ours-paper: --paper; notes/metropolis.md).
+# make experiments-hard-door: the Door opened 3 degrees instead of 17, so
+# that UPS's visible share falls to the paper's (about 1.4 % under r_vis at
+# 160x120, the paper's 1.2-1.5 %): a check of notes/results.md's break-even
+# argument. Every method of the experiments (runs_lib.sh: ups, rapt,
+# rapt-paper, ours-paper, ours-mh, pt) at the variant's longest Door budget,
+# several seeds; the reference a path tracer; the tables and plots of
+# summarize.sh and make_plots.sh.
 #
-#   tests/experiments/hard_door.sh [OUT_DIR]     (default notes/results/scaled/hard_door)
+#   tests/experiments/hard_door.sh [quick|scaled] [OUT_DIR]
+#       (default scaled, into notes/results/<variant>/hard_door)
 #
-# Environment: BUDGET (seconds per run, default 112.5), SPP (reference,
-# default 16384), SEED (default 1), PHOTONSHOOT, GENERATE_SCENES (binaries).
-# Running time: the reference (~8 min on one core) beside the five runs one
-# after another (5 x BUDGET), so about 10 min with 2 cores. Every run shares
-# the machine with the reference only, so the runs' load is alike.
+# scaled: 160x120, 12.5K photons per pass, 225 s per run, seeds 1 2 3, the
+# reference 16384 spp (~8 min of one core, rendered first so that it does
+# not share the machine with the runs; kept once made). 6 methods x 3 seeds
+# x 225 s = 1.1 h of machine time, about 40 min wall clock with JOBS=2, plus
+# the reference. quick: 80x60, 20K photons, 8 s, seeds 1 2, reference 1024 spp.
+# Resumes like run_experiments.sh (finished runs are kept).
+#
+# Environment: BUDGET (seconds per run), SPP (reference), SEEDS, METHODS
+# (subsets, as run_experiments.sh), JOBS (default 2), PHOTONSHOOT,
+# GENERATE_SCENES (binaries).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
+here=tests/experiments
+# shellcheck source=tests/experiments/runs_lib.sh
+. "$here/runs_lib.sh"
+variant=${1:-scaled}
+case "$variant" in
+  quick) w=80 h=60 photons=20000 budget=${BUDGET:-8} spp=${SPP:-1024} ;;
+  scaled) w=160 h=120 photons=12500 budget=${BUDGET:-225} spp=${SPP:-16384} ;;
+  *) echo "usage: $0 [quick|scaled] [OUT_DIR]" >&2; exit 2 ;;
+esac
+OUT=${2:-notes/results/$variant/hard_door}
 BIN=${PHOTONSHOOT:-build/photonshoot}
 GEN=${GENERATE_SCENES:-build/generate_scenes}
-OUT=${1:-notes/results/scaled/hard_door}
-BUDGET=${BUDGET:-112.5}
-SPP=${SPP:-16384}
-SEED=${SEED:-1}
+JOBS=${JOBS:-2}
 for b in "$BIN" "$GEN"; do [ -x "$b" ] || { echo "hard_door.sh: $b not found; build first (make build)" >&2; exit 1; }; done
-mkdir -p "$OUT"
-"$GEN" "$OUT" --door-angle 3 --only door > /dev/null
+RUN_SEEDS=${SEEDS:-$(variant_seeds "$variant")}
+RUN_METHODS=${METHODS:-$ALL_METHODS}
+for m in $RUN_METHODS; do method_flags "$m" >/dev/null || exit 2; done
+SEEDS=$(union_list "$(variant_seeds "$variant")" "$RUN_SEEDS")
+METHODS=$(union_list "$ALL_METHODS" "$RUN_METHODS")
+mkdir -p "$OUT/runs"
 scene=$OUT/door.gltf
-common=(--width 160 --height 120 --exposure -1 --quiet)
+[ -f "$scene" ] || "$GEN" "$OUT" --door-angle 3 --only door > /dev/null
+ref=$OUT/reference.exr
+if [ ! -f "$ref" ] || [ "$(txt_value "$OUT/reference.txt" spp)" != "$spp" ]; then
+  echo "== reference: pt ${w}x${h}, $spp spp"
+  "$BIN" render "$scene" --method pt --spp "$spp" --seed 7 --width "$w" --height "$h" --exposure -1 --quiet --out "$ref" > "$OUT/reference.log" 2>&1
+  printf 'scene: door, opened 3 degrees\nmethod: pt\nwidth: %s\nheight: %s\nspp: %s\n' "$w" "$h" "$spp" > "$OUT/reference.txt"
+fi
 
-"$BIN" render "$scene" --method pt --spp "$SPP" --seed 7 "${common[@]}" --out "$OUT/reference.exr" > "$OUT/reference.log" 2>&1 &
-ref_pid=$!
-for m in ups rapt rapt-paper ours-mh ours-paper; do
-  case $m in
-    ups) flags=(--method ups) ;;
-    rapt) flags=(--method rapt) ;;
-    rapt-paper) flags=(--method rapt --paper) ;;
-    ours-mh) flags=(--method ours) ;;
-    ours-paper) flags=(--method ours --paper) ;;
-  esac
-  "$BIN" render "$scene" "${flags[@]}" --photons 12500 --iterations 0 --seconds "$BUDGET" --seed "$SEED" "${common[@]}" \
-    --stats "$OUT/$m.json" --out "$OUT/$m.exr" > "$OUT/$m.log" 2>&1
-  echo "hard_door.sh: $m done"
-done
-wait "$ref_pid"
-
-num() { awk -v k="\"$2\":" '$1 == k && $2 !~ /^"/ { v = $2; sub(/,$/, "", v); print v; exit }' "$1"; }
-{
-  echo "# The Door opened 3 degrees (tests/experiments/hard_door.sh)"
-  echo
-  echo "160x120, 12.5K photons per pass, $BUDGET s per method, seed $SEED; reference: path tracer, $SPP spp."
-  echo "Shares as in table1.md: recorded (all passes) and traced candidates under r_vis (UPS: its own paths)."
-  echo
-  echo "| method | iterations | RMSE | RMSE vs ups | mean_r (reference $("$BIN" compare "$OUT/reference.exr" "$OUT/reference.exr" | awk '$1 == "mean_r:" { printf "%.4g", $2 }')) | recorded visible | visible under r_vis |"
-  echo "|---|---|---|---|---|---|---|"
-  ups_rmse=$("$BIN" compare "$OUT/reference.exr" "$OUT/ups.exr" | awk '$1 == "rmse:" { print $2 }')
-  for m in ups rapt rapt-paper ours-mh ours-paper; do
-    read -r rmse mean < <("$BIN" compare "$OUT/reference.exr" "$OUT/$m.exr" | awk '$1 == "rmse:" { r = $2 } $1 == "mean_r:" { m = $2 } END { print r, m }')
-    s=$OUT/$m.json
-    if [ "$m" = ups ]; then rvis=$(num "$s" uniform_pass_visible_share_rvis); else rvis=$(num "$s" chain_candidates_visible_share_rvis); fi
-    awk -v m="$m" -v it="$(num "$s" iterations)" -v r="$rmse" -v u="$ups_rmse" -v mean="$mean" -v vis="$(num "$s" visible_share)" -v rv="$rvis" \
-      'BEGIN { printf "| %s | %d | %.4g | %.2f | %.4g | %.1f %% | %.1f %% |\n", m, it, r, r / u, mean, 100 * vis, 100 * rv }'
+manifest=$OUT/manifest.tsv
+printf 'scene\tbudget_seconds\tmethod\tseed\twidth\theight\tphotons\texposure\treference\tdir\n' > "$manifest"
+jobs_file=$OUT/jobs.txt
+: > "$jobs_file"
+first_seed=${SEEDS%% *}
+for method in $METHODS; do
+  for seed in $SEEDS; do
+    dump=0; [ "$seed" = "$first_seed" ] && dump=1
+    dir=$OUT/runs/door_${budget}s_${method}_s$seed
+    printf 'door\t%s\t%s\t%s\t%s\t%s\t%s\t-1\t%s\t%s\n' "$budget" "$method" "$seed" "$w" "$h" "$photons" "$ref" "$dir" >> "$manifest"
+    in_list "$method" "$RUN_METHODS" && in_list "$seed" "$RUN_SEEDS" &&
+      echo "$dir $scene $ref $w $h $photons -1 $budget $method $seed $dump" >> "$jobs_file"
   done
-} > "$OUT/results.md"
-cat "$OUT/results.md"
+done
+read -r n_todo todo_seconds < <(pending_seconds < "$jobs_file")
+echo "== hard door ($variant): $(wc -l < "$jobs_file") runs (seeds $RUN_SEEDS; methods $RUN_METHODS), $n_todo still to do: $(machine_time "$todo_seconds")"
+run_jobs < "$jobs_file"
+rm -f "$jobs_file"
+bash "$here/summarize.sh" "$OUT"
+if command -v gnuplot > /dev/null; then bash "$here/make_plots.sh" "$OUT"; else echo "hard_door.sh: no gnuplot, no plots (make experiment-deps)" >&2; fi
+cat "$OUT/equal_time.md"

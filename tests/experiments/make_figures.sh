@@ -27,7 +27,7 @@ fig=$dir/figures
 mkdir -p "$fig"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-methods="ups rapt rapt-paper ours-paper ours-mh"
+methods="ups rapt rapt-paper ours-paper ours-mh pt"
 font=()
 convert -list font 2>/dev/null | grep -q "Font: DejaVu-Sans$" && font=(-font DejaVu-Sans)
 DW=400  # display width of one column

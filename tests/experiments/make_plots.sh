@@ -10,8 +10,8 @@ set -euo pipefail
 dir=${1:?usage: make_plots.sh notes/results/<variant>}
 here=$(cd "$(dirname "$0")" && pwd)
 command -v gnuplot >/dev/null || { echo "make_plots.sh: gnuplot not found (Debian package gnuplot-nox; make experiments installs it)" >&2; exit 1; }
-methods="ups rapt rapt-paper ours-paper ours-mh"
-colours="#7f7f7f #1f77b4 #9467bd #d62728 #2ca02c"
+methods="ups rapt rapt-paper ours-paper ours-mh pt"
+colours="#7f7f7f #1f77b4 #9467bd #d62728 #2ca02c #ff7f0e"
 txt_value() { awk -v k="$2:" '$1 == k { print $2; exit }' "$1" 2>/dev/null; }
 
 tail -n +2 "$dir/manifest.tsv" | cut -f1,2,9 | sort -u | while IFS=$'\t' read -r scene budget ref; do

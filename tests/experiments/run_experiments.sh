@@ -10,14 +10,17 @@
 # its per-pass visible share), rapt-paper (its running share, as
 # published), ours-paper (the paper's method as published: its exchange,
 # f frozen after 10 passes), ours-mh (the defaults: the exchange that keeps
-# F invariant, f running; notes/equations.md, "Replica exchange").
+# F invariant, f running; notes/equations.md, "Replica exchange"), and pt,
+# the path tracer at the same budget (rounds of one path per pixel,
+# render --method pt --seconds; its convergence CSV has photon_paths 0).
 #
 # Variants:
 #   quick  80x60 (Cornell 64x64), a tenth of the paper's photons per pass,
 #          budgets Door 2 s and 8 s, Dark Room 8 s, Cornell 4 s, seeds 1 2.
 #          References: scenes/reference_<scene>.exr when it has this
 #          resolution, else a quick one rendered here (make_references.sh
-#          --profile quick, ~2 min). Expected: about 4 min on 2 cores.
+#          --profile quick, ~2 min). 6 methods x 2 seeds x 22 s = 4.4 min of
+#          runs: about 4 min on 2 cores with the references.
 #   scaled the full experiment with a sixteenth of its pixels, of its photons
 #          per pass and of its budgets: 160x120 (Cornell 128x128), 12.5K /
 #          6.25K / 3.125K photons per pass, budgets Door 37.5 s and 225 s,
@@ -26,13 +29,14 @@
 #          iterations, with as many photons per pixel, as the full run would:
 #          the same regime in a sixteenth of the time (notes/results.md says
 #          where this holds). Needs scenes/reference-scaled/ (make
-#          references-scaled, ~32 min). 5 methods x 3 seeds x 600 s = 2.5 h of
-#          runs: about 80 min wall clock with JOBS=2. Resumes like full.
+#          references-scaled, ~32 min). 6 methods x 3 seeds x 600 s = 3 h of
+#          runs: about 90 min wall clock with JOBS=2. Resumes like full; in
+#          two stretches under 2.5 h: SEEDS="1 2" then SEEDS=3.
 #   full   the paper's settings: 640x480 (Cornell 512x512, Table 1) with
 #          200K / 100K / 50K photons per pass, budgets Door 10 and 60 min,
 #          Dark Room 60 min, Cornell 30 min, seeds 1 2 3; needs
 #          scenes/reference_<scene>.exr (make references). 5 methods x 3
-#          seeds x 160 min = 40 h of runs: about 20 h wall clock with JOBS=2.
+#          seeds x 160 min = 48 h of runs (6 methods): about 24 h wall clock with JOBS=2.
 #          Runs already finished (their final.csv exists) are kept, so an
 #          interrupted full run resumes; delete notes/results/full/runs to
 #          start over.
@@ -41,7 +45,9 @@
 # RESULTS_DIR (instead of notes/results/<variant>), REF_DIR (instead of
 # scenes/, or scenes/reference-scaled/ for scaled: where the references are
 # looked for),
-# SEEDS (e.g. "1 2 3 4 5"), TIME_SCALE (multiplies every budget; 0.25 gives
+# SEEDS (e.g. "1 2 3 4 5"), SCENES (e.g. "door"), METHODS (e.g. "pt ups"):
+# run only these (the tables still cover every finished run of the variant's
+# seeds, scenes and methods, and of these), TIME_SCALE (multiplies every budget; 0.25 gives
 # a 4 h full run at the paper's resolution), PHOTONSHOOT (the binary),
 # KEEP_CHECKPOINTS=1 (keep the EXR of every checkpoint; deleted by default,
 # a full run would leave about 1.5 GB).
@@ -54,6 +60,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 here=tests/experiments
+# shellcheck source=tests/experiments/runs_lib.sh
+. "$here/runs_lib.sh"
 
 variant=${1:-}
 case "$variant" in
@@ -66,104 +74,35 @@ JOBS=${JOBS:-2}
 TIME_SCALE=${TIME_SCALE:-1}
 OUT=${RESULTS_DIR:-notes/results/$variant}
 if [ "$variant" = scaled ]; then REF_DIR=${REF_DIR:-scenes/reference-scaled}; else REF_DIR=${REF_DIR:-scenes}; fi
-METHODS="ups rapt rapt-paper ours-paper ours-mh"
-
-# scene width height photons exposure budgets (seconds, before TIME_SCALE)
-if [ "$variant" = quick ]; then
-  SEEDS=${SEEDS:-1 2}
-  SCENES="door 80 60 20000 -1 2,8
-darkroom 80 60 10000 -1 8
-cornell 64 64 5000 0 4"
-elif [ "$variant" = scaled ]; then
-  SEEDS=${SEEDS:-1 2 3}
-  SCENES="door 160 120 12500 -1 37.5,225
-darkroom 160 120 6250 -1 225
-cornell 128 128 3125 0 112.5"
-else
-  SEEDS=${SEEDS:-1 2 3}
-  SCENES="door 640 480 200000 -1 600,3600
-darkroom 640 480 100000 -1 3600
-cornell 512 512 50000 0 1800"
-fi
-
-method_flags() {
-  case "$1" in
-    ups) echo "--method ups" ;;
-    rapt) echo "--method rapt" ;;
-    rapt-paper) echo "--method rapt --paper" ;;
-    ours-paper) echo "--method ours --paper" ;;
-    ours-mh) echo "--method ours" ;;
-  esac
-}
-
-txt_value() { awk -v k="$2:" '$1 == k { print $2; exit }' "$1" 2>/dev/null; }
-json_number() { awk -v k="\"$2\":" '$1 == k && $2 !~ /^"/ { v = $2; sub(/,$/, "", v); print v; exit }' "$1"; }  # numbers only: the parameters block holds the same names as text
+# What runs (the subset asked for) and what the tables cover (the
+# variant's whole set, and the subset).
+RUN_SEEDS=${SEEDS:-$(variant_seeds "$variant")}
+RUN_METHODS=${METHODS:-$ALL_METHODS}
+for m in $RUN_METHODS; do method_flags "$m" >/dev/null || exit 2; done
+RUN_SCENES=${SCENES:-door darkroom cornell}
+SEEDS=$(union_list "$(variant_seeds "$variant")" "$RUN_SEEDS")
+METHODS=$(union_list "$ALL_METHODS" "$RUN_METHODS")
+SCENES=$(variant_scenes "$variant")
+for s in $RUN_SCENES; do grep -q "^$s " <<<"$SCENES" || { echo "run_experiments.sh: unknown scene '$s' (door darkroom cornell)" >&2; exit 2; }; done
 
 wall_start=$(date +%s)
 mkdir -p "$OUT"
-[ "$variant" = quick ] && rm -rf "$OUT/runs"
+# Finished runs are kept (resume); make experiments-quick starts over.
 mkdir -p "$OUT/runs" "$OUT/references"
 
 # 1. References: REF_DIR's (the committed ones in scenes/) when the
 #    resolution matches, else (quick only) one rendered here.
 echo "== references"
 declare -A REF
-need_quick=()
-while read -r scene w h _; do
-  txt=$REF_DIR/reference_$scene.txt
-  if [ -f "$REF_DIR/reference_$scene.exr" ] && [ "$(txt_value "$txt" width)" = "$w" ] && [ "$(txt_value "$txt" height)" = "$h" ]; then
-    REF[$scene]=$REF_DIR/reference_$scene.exr
-  elif [ "$variant" = quick ]; then
-    REF[$scene]=$OUT/references/reference_$scene.exr
-    { [ -f "${REF[$scene]}" ] && [ "$(txt_value "$OUT/references/reference_$scene.txt" width)" = "$w" ] &&
-      [ "$(txt_value "$OUT/references/reference_$scene.txt" height)" = "$h" ]; } || need_quick+=("$scene")
-  else
-    echo "run_experiments.sh: $REF_DIR/reference_$scene.exr at ${w}x${h} is missing; run 'make references$( [ "$variant" = scaled ] && echo -scaled)' first" >&2
-    exit 1
-  fi
-done <<<"$SCENES"
-if [ ${#need_quick[@]} -gt 0 ]; then
-  bash "$here/make_references.sh" --profile quick --out-dir "$OUT/references" --jobs "$JOBS" "${need_quick[@]}"
-fi
+find_references "$variant" "$REF_DIR" "$OUT/references" "$SCENES"
 for scene in door darkroom cornell; do echo "  $scene: ${REF[$scene]}"; done
 
 # 2. The runs, JOBS at a time. The first seed of each (scene, budget,
 #    method) also dumps its maps and photon distribution (Fig. 2, 3 (c)).
-run_one() {
-  local scene=$1 w=$2 h=$3 photons=$4 exposure=$5 budget=$6 method=$7 seed=$8 dump=$9
-  local dir=$OUT/runs/${scene}_${budget}s_${method}_s${seed}
-  local ref=${REF[$scene]} extra=() t0 rmse relmse iters paths secs last
-  if [ -f "$dir/final.csv" ]; then echo "  kept   $dir"; return 0; fi
-  rm -rf "$dir"; mkdir -p "$dir"
-  [ "$dump" = 1 ] && extra=(--dump "$dir/dump")
-  t0=$(date +%s)
-  # shellcheck disable=SC2046  # method_flags is a list of words on purpose
-  "$BIN" render "scenes/$scene.gltf" $(method_flags "$method") --width "$w" --height "$h" --photons "$photons" \
-    --iterations 0 --seconds "$budget" --seed "$seed" --exposure "$exposure" --reference "$ref" \
-    --stats "$dir/stats.json" --out "$dir/render.exr" --quiet "${extra[@]}" > "$dir/log.txt" 2>&1 ||
-    { echo "run_experiments.sh: run failed: $dir (see $dir/log.txt)" >&2; return 1; }
-  # The image at the budget: its error as one more row, if the last
-  # iteration was not a checkpoint already. Its render seconds are the sum
-  # of the phases (the convergence CSV's seconds also leave the checkpoint
-  # evaluation out).
-  read -r rmse relmse < <("$BIN" compare "$ref" "$dir/render.exr" | awk '$1 == "rmse:" { r = $2 } $1 == "relmse:" { m = $2 } END { print r, m }')
-  iters=$(json_number "$dir/stats.json" iterations)
-  paths=$(json_number "$dir/stats.json" photon_paths)
-  secs=$(awk -F': ' '/"(eye_pass|kdtree|photon_pass|statistics|map)_seconds"/ { v = $2; sub(/,$/, "", v); s += v } END { printf "%.6f", s }' "$dir/stats.json")
-  last=$(tail -n 1 "$dir/render.convergence.csv" | cut -d, -f1)
-  {
-    echo "iteration,photon_paths,render_seconds,rmse,relmse"
-    [ "$last" = "$iters" ] || echo "$iters,$paths,$secs,$rmse,$relmse"
-  } > "$dir/final.csv.tmp"
-  mv "$dir/final.csv.tmp" "$dir/final.csv"
-  [ "${KEEP_CHECKPOINTS:-0}" = 1 ] || rm -f "$dir"/render.iter*.exr
-  rm -f "$dir/dump/hit_points.csv"  # 40 MB at 640x480; the pipeline does not use it
-  echo "  done   $dir ($iters iterations, rmse $rmse, $(( $(date +%s) - t0 )) s)"
-}
-
 manifest=$OUT/manifest.tsv
 printf 'scene\tbudget_seconds\tmethod\tseed\twidth\theight\tphotons\texposure\treference\tdir\n' > "$manifest"
-jobs_list=()
+jobs_file=$OUT/jobs.txt
+: > "$jobs_file"
 first_seed=${SEEDS%% *}
 while read -r scene w h photons exposure budgets; do
   for b in ${budgets//,/ }; do
@@ -171,27 +110,20 @@ while read -r scene w h photons exposure budgets; do
     for method in $METHODS; do
       for seed in $SEEDS; do
         dump=0; [ "$seed" = "$first_seed" ] && dump=1
-        jobs_list+=("$scene $w $h $photons $exposure $budget $method $seed $dump")
+        dir=$OUT/runs/${scene}_${budget}s_${method}_s${seed}
         printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$scene" "$budget" "$method" "$seed" "$w" "$h" "$photons" \
-          "$exposure" "${REF[$scene]}" "$OUT/runs/${scene}_${budget}s_${method}_s${seed}" >> "$manifest"
+          "$exposure" "${REF[$scene]}" "$dir" >> "$manifest"
+        in_list "$scene" "$RUN_SCENES" && in_list "$method" "$RUN_METHODS" && in_list "$seed" "$RUN_SEEDS" &&
+          echo "$dir scenes/$scene.gltf ${REF[$scene]} $w $h $photons $exposure $budget $method $seed $dump" >> "$jobs_file"
       done
     done
   done
 done <<<"$SCENES"
 
-total_cpu=$(for j in "${jobs_list[@]}"; do echo "$j"; done | awk '{ s += $6 } END { printf "%d", s }')
-echo "== ${#jobs_list[@]} runs, $total_cpu s of budgets, $JOBS at a time (about $(( total_cpu / JOBS / 60 )) min)"
-running=0 n=0 failed=0
-for j in "${jobs_list[@]}"; do
-  n=$((n + 1))
-  read -r -a job <<<"$j"
-  echo "  [$n/${#jobs_list[@]}] ${job[0]} ${job[5]}s ${job[6]} seed ${job[7]}"
-  run_one "${job[@]}" &
-  running=$((running + 1))
-  if [ "$running" -ge "$JOBS" ]; then wait -n || failed=$((failed + 1)); running=$((running - 1)); fi
-done
-while [ "$running" -gt 0 ]; do wait -n || failed=$((failed + 1)); running=$((running - 1)); done
-[ "$failed" = 0 ] || { echo "run_experiments.sh: $failed runs failed" >&2; exit 1; }
+read -r n_todo todo_seconds < <(pending_seconds < "$jobs_file")
+echo "== $(wc -l < "$jobs_file") runs (seeds $RUN_SEEDS; methods $RUN_METHODS; scenes $RUN_SCENES), $n_todo still to do: $(machine_time "$todo_seconds")"
+run_jobs < "$jobs_file"
+rm -f "$jobs_file"
 runs_seconds=$(( $(date +%s) - wall_start ))
 
 # 3. Tables, plots, figures.

@@ -33,8 +33,13 @@ errors=$dir/errors.csv
 shares=$dir/shares.csv
 echo "scene,budget_seconds,method,seed,iteration,photon_paths,render_seconds,rmse,relmse,row" > "$errors"
 echo "scene,budget_seconds,method,seed,iterations,photon_paths,visible_share,chain_recorded_visible_share,chain_candidates_visible_share_rvis,uniform_pass_visible_share,chain_paths,map_seconds,render_seconds,uniform_pass_visible_share_rvis" > "$shares"
+# A run is finished when it has final.csv and command.txt (runs_lib.sh;
+# a run of a script before command.txt is stale, made again by the next run).
+finished() { [ -f "$1/final.csv" ] && [ -f "$1/command.txt" ]; }
+left_out=$(tail -n +2 "$manifest" | cut -f10 | while read -r run; do finished "$run" || echo "$run"; done)
+[ -z "$left_out" ] || echo "summarize.sh: $(wc -l <<<"$left_out") runs of $manifest unfinished (no final.csv or command.txt), left out; the first: $(head -n 1 <<<"$left_out")" >&2
 tail -n +2 "$manifest" | while IFS=$'\t' read -r scene budget method seed _w _h _photons _exposure _ref run; do
-  [ -f "$run/final.csv" ] || { echo "summarize.sh: $run has no final.csv (unfinished run); left out" >&2; continue; }
+  finished "$run" || continue
   key="$scene,$budget,$method,$seed"
   tail -n +2 "$run/render.convergence.csv" | sed "s/^/$key,/; s/\$/,checkpoint/" >> "$errors"
   tail -n +2 "$run/final.csv" | sed "s/^/$key,/; s/\$/,final/" >> "$errors"
@@ -51,7 +56,7 @@ function sort_budgets(s,   i, j, t) {
   for (i = 1; i <= nbudgets[s]; i++) for (j = i + 1; j <= nbudgets[s]; j++)
     if (budget_list[s, j] + 0 < budget_list[s, i] + 0) { t = budget_list[s, i]; budget_list[s, i] = budget_list[s, j]; budget_list[s, j] = t }
 }
-BEGIN { split("door darkroom cornell", scene_order, " "); nmethods = split("ups rapt rapt-paper ours-paper ours-mh", method_order, " ") }'
+BEGIN { split("door darkroom cornell", scene_order, " "); nmethods = split("ups rapt rapt-paper ours-paper ours-mh pt", method_order, " ") }'
 
 # Table 1. The paper's values by scene and budget rank (Door: 10 min, then
 # 60 min; one budget for the others), from its Table 1.
@@ -98,7 +103,7 @@ END {
       b = budget_list[s, r]
       for (mi = 1; mi <= nmethods; mi++) {
         m = method_order[mi]; k = s SUBSEP b SUBSEP m
-        if (!cnt[k]) continue
+        if (!cnt[k] || m == "pt") continue  # no photons
         pm = (m ~ /^ours/) ? "ours" : (m ~ /^rapt/) ? "rapt" : m
         pv = ((s, r, pm) in paper) ? paper[s, r, pm] : "-"
         chain = (m == "ups") ? "-" : cell(k, "chain")
@@ -110,6 +115,7 @@ END {
   print ""
   print "The paper reports one column per method (UPS, RAPT, ours); both of our"
   print "exchanges are set beside its \"ours\". Seeds per row: the runs in `shares.csv`."
+  print "The path tracer (pt) shoots no photons: it has no row."
 }' "$shares" > "$dir/table1.md"
 
 # Equal-time errors: each seed's last row (the image at the budget).
@@ -132,7 +138,8 @@ END {
   print ""
   print "The image at each budget against the reference: mean over seeds (min-max);"
   print "relMSE uses eps = 0.01. \"vs ups\" (\"vs rapt\") is the mean RMSE over UPS'\''s (RAPT'\''s)"
-  print "mean RMSE at the same budget: below 1, the method beats it."
+  print "mean RMSE at the same budget: below 1, the method beats it. pt: the path tracer at"
+  print "the same budget (rounds of one path per pixel)."
   print ""
   print "| scene | budget (s) | method | seeds | render seconds | RMSE | relMSE | RMSE vs ups | RMSE vs rapt |"
   print "|---|---|---|---|---|---|---|---|---|"
@@ -281,7 +288,7 @@ END {
 cost=$dir/cost.csv
 echo "scene,budget_seconds,method,seed,iterations,photon_paths,photon_pass_seconds,render_seconds,map_seconds,chain_paths,chain_candidates,mutations,acceptance_rate,exchanges" > "$cost"
 tail -n +2 "$manifest" | while IFS=$'\t' read -r scene budget method seed _w _h _photons _exposure _ref run; do
-  [ -f "$run/final.csv" ] || continue
+  finished "$run" || continue
   s=$run/stats.json
   line="$scene,$budget,$method,$seed"
   for k in iterations photon_paths photon_pass_seconds render_seconds map_seconds chain_paths chain_candidates mutations acceptance_rate exchanges; do
@@ -320,7 +327,7 @@ END {
       b = budget_list[s, bi]
       for (mi = 1; mi <= nmethods; mi++) {
         m = method_order[mi]; k = s SUBSEP b SUBSEP m
-        if (!n[k]) continue
+        if (!n[k] || m == "pt") continue  # no photon pass
         tpp = (chain[k] > 0) ? sprintf("%.2f", (chain[k] + muts[k]) / chain[k]) : "-"
         printf "| %s | %s | %s | %.0f | %.0fK | %.0fK | %s | %.1f %% | %.3f |\n", s, b, m, it[k] / n[k], (ps[k] > 0) ? pp[k] / ps[k] / 1000 : 0, (ps[k] > 0) ? nw[k] / ps[k] / 1000 : 0, tpp, (rs[k] > 0) ? 100 * ps[k] / rs[k] : 0, ms[k] / n[k]
       }
