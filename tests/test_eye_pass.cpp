@@ -4,7 +4,9 @@
 // probability (notes/equations.md, Eq. (7)).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "scene_builders.h"
 #include "sppm/eye_pass.h"
@@ -118,6 +120,46 @@ TEST(EyePass, RouletteSurvivorsCarryOneOverQInAPeriscope) {
   const double sd = std::sqrt(survive * (1 - survive) / double(s.count));  // 0.0055
   EXPECT_NEAR(double(s.lit) / double(s.count), survive, 5 * sd);
   EXPECT_NEAR(s.sum.r / double(s.count), survive * Le.r, 5 * sd * Le.r);
+}
+
+// The renderer refills one EyePass every iteration: each refill must equal
+// a fresh pass of that iteration bit for bit, though the number of hit
+// points changes (roulette ends some eye paths before the lamp).
+TEST(EyePass, RefilledPassEqualsAFreshOne) {
+  Scene scene;
+  uint32_t mirror = testing::add_material(scene, testing::mirror(Rgb(0.9)));
+  uint32_t lamp = testing::add_material(scene, diffuse(0.5, Rgb(5.0)));
+  add_quad(scene, Vec3(-1, 0, -50), Vec3(-1, 0, 50), Vec3(61, 0, 50), Vec3(61, 0, -50), mirror);
+  add_quad(scene, Vec3(-1, 1, -50), Vec3(61, 1, -50), Vec3(61, 1, 50), Vec3(-1, 1, 50), mirror);
+  add_quad(scene, Vec3(60, 0, -50), Vec3(60, 0, 50), Vec3(60, 1, 50), Vec3(60, 1, -50), lamp);
+  Camera camera = look_at(Vec3(0, 0.5f, 0), Vec3(1, 0.6f, 0), Vec3(0, 1, 0), Real(0.4));
+  Bvh bvh(scene.triangles, scene.degenerate);
+  EmitterTable emitters = build_emitter_table(scene);
+  RenderContext ctx{scene, bvh, emitters, camera, 24, 16};
+  EyePass refilled;
+  size_t fewest = SIZE_MAX, most = 0;
+  for (int i = 1; i <= 6; ++i) {
+    trace_eye_pass(ctx, 5, i, 16, &refilled);
+    EyePass fresh = trace_eye_pass(ctx, 5, i, 16);
+    fewest = std::min(fewest, fresh.hit_points.size());
+    most = std::max(most, fresh.hit_points.size());
+    EXPECT_EQ(refilled.rays, fresh.rays) << "iteration " << i;
+    EXPECT_EQ(refilled.hit_point_of_pixel, fresh.hit_point_of_pixel) << "iteration " << i;
+    ASSERT_EQ(refilled.emission.size(), fresh.emission.size());
+    for (size_t p = 0; p < fresh.emission.size(); ++p)
+      ASSERT_TRUE(refilled.emission[p].r == fresh.emission[p].r && refilled.emission[p].g == fresh.emission[p].g &&
+                  refilled.emission[p].b == fresh.emission[p].b)
+          << "iteration " << i << ", pixel " << p;
+    ASSERT_EQ(refilled.hit_points.size(), fresh.hit_points.size()) << "iteration " << i;
+    for (size_t j = 0; j < fresh.hit_points.size(); ++j) {
+      const HitPoint &a = refilled.hit_points[j], &b = fresh.hit_points[j];
+      ASSERT_TRUE(a.p.x == b.p.x && a.p.y == b.p.y && a.p.z == b.p.z && a.n.x == b.n.x && a.n.y == b.n.y &&
+                  a.n.z == b.n.z && a.beta.r == b.beta.r && a.beta.g == b.beta.g && a.beta.b == b.beta.b &&
+                  a.material == b.material && a.pixel == b.pixel)
+          << "iteration " << i << ", hit point " << j;
+    }
+  }
+  EXPECT_LT(fewest, most);  // the case the refill must handle: fewer hit points than last time
 }
 
 }  // namespace

@@ -297,6 +297,113 @@ TEST(HitPointKdTree, SameInputSameVisitingOrder) {
   }
 }
 
+// The tree the header specifies, built the slow way: per node the bounds
+// by a loop, the widest axis (max_dimension's tie rule), a full sort by
+// (coordinate, number), the first half to the first child; leaves in hit
+// point order. Appends the leaves' hit points in depth-first order (the
+// order every query visits them in) and counts the nodes.
+void reference_tree(const HitPoints& h, std::vector<uint32_t> points, std::vector<uint32_t>* order,
+                    size_t* nodes) {
+  ++*nodes;
+  if (points.size() <= HitPointKdTree::kLeafSize) {
+    std::sort(points.begin(), points.end());
+    order->insert(order->end(), points.begin(), points.end());
+    return;
+  }
+  Vec3 lo = h.p[points[0]], hi = lo;
+  for (uint32_t j : points) {
+    lo = Vec3(std::min(lo.x, h.p[j].x), std::min(lo.y, h.p[j].y), std::min(lo.z, h.p[j].z));
+    hi = Vec3(std::max(hi.x, h.p[j].x), std::max(hi.y, h.p[j].y), std::max(hi.z, h.p[j].z));
+  }
+  Vec3 e = hi - lo;
+  int axis = (e.x > e.y) ? (e.x > e.z ? 0 : 2) : (e.y > e.z ? 1 : 2);
+  std::sort(points.begin(), points.end(), [&](uint32_t a, uint32_t b) {
+    Real ca = h.p[a][axis], cb = h.p[b][axis];
+    return ca < cb || (ca == cb && a < b);
+  });
+  size_t mid = points.size() / 2;
+  reference_tree(h, std::vector<uint32_t>(points.begin(), points.begin() + mid), order, nodes);
+  reference_tree(h, std::vector<uint32_t>(points.begin() + mid, points.end()), order, nodes);
+}
+
+// Points with negative coordinates, -0 beside +0, and many equal
+// coordinates (a grid), where the median order's ties decide the halves.
+HitPoints signed_grid_hit_points(uint64_t seed) {
+  Rng rng(seed);
+  HitPoints h;
+  const Real values[] = {-0.5f, -0.25f, -0.0f, 0.0f, 0.125f, 0.5f};
+  for (int k = 0; k < 3000; ++k) {
+    Vec3 p(values[rng.next_u32() % 6], values[rng.next_u32() % 6], values[rng.next_u32() % 6]);
+    if (k % 5 == 0) p = random_point(rng, -1, 1);
+    h.p.push_back(p);
+    h.r.push_back(Real(0.01) + Real(0.2) * rng.uniform());
+  }
+  return h;
+}
+
+TEST(HitPointKdTree, VisitingOrderIsTheSpecifiedTree) {
+  for (const HitPoints& h : {random_hit_points(13), signed_grid_hit_points(14)}) {
+    std::vector<uint32_t> all(h.p.size()), want;
+    for (uint32_t j = 0; j < all.size(); ++j) all[j] = j;
+    size_t nodes = 0;
+    reference_tree(h, all, &want, &nodes);
+    HitPointKdTree tree(h.p, h.r);
+    EXPECT_EQ(tree.node_count(), nodes);
+    std::vector<uint32_t> got;
+    tree.for_each_within(Vec3(0, 0, 0), Real(10), [&](uint32_t j) { got.push_back(j); });
+    EXPECT_EQ(got, want);
+  }
+}
+
+TEST(HitPointKdTree, SignedGridMatchesBruteForce) {
+  HitPoints h = signed_grid_hit_points(15);
+  HitPointKdTree tree(h.p, h.r);
+  size_t mismatches = 0, found = 0;
+  for (const Vec3& q : random_queries(h, 16, 3000)) {
+    Vec3 shifted = q - Vec3(0.5f, 0.5f, 0.5f);  // the points' box is [-1, 1]^3
+    std::vector<uint32_t> want = brute_containing(h, shifted);
+    found += want.size();
+    if (tree_containing(tree, shifted) != want) ++mismatches;
+    if (tree_within(tree, shifted, 0.1f) != brute_within(h, shifted, 0.1f)) ++mismatches;
+  }
+  EXPECT_EQ(mismatches, 0u);
+  EXPECT_GT(found, 1000u);
+}
+
+// The renderer's build reads each hit point through two functions: the
+// same tree as from the two vectors, visit for visit.
+TEST(HitPointKdTree, BuildFromFunctionsIsTheSameTree) {
+  HitPoints h = random_hit_points(17);
+  HitPointKdTree from_vectors(h.p, h.r), from_functions;
+  from_functions.build(
+      h.p.size(), [&](size_t j) { return h.p[j]; }, [&](size_t j) { return h.r[j]; });
+  ASSERT_EQ(from_functions.size(), h.p.size());
+  EXPECT_EQ(from_functions.max_radius(), from_vectors.max_radius());
+  for (const Vec3& q : random_queries(h, 18, 300)) {
+    std::vector<uint32_t> a, b;
+    from_vectors.for_each_containing(q, [&](uint32_t j) { a.push_back(j); });
+    from_functions.for_each_containing(q, [&](uint32_t j) { b.push_back(j); });
+    ASSERT_EQ(a, b);
+  }
+}
+
+// A build that throws leaves no tree behind (not the old one, not a part).
+TEST(HitPointKdTree, FailedBuildLeavesTheTreeEmpty) {
+  HitPoints h = random_hit_points(19);
+  HitPointKdTree tree(h.p, h.r);
+  h.p[5000].y = std::numeric_limits<Real>::quiet_NaN();
+  EXPECT_THROW(tree.build(h.p, h.r), std::invalid_argument);
+  EXPECT_TRUE(tree.empty());
+  EXPECT_EQ(tree.node_count(), 0u);
+  EXPECT_FALSE(any_within(tree, h.p[0], 1));
+  h.p[5000].y = 0;
+  h.r[7000] = -1;
+  tree.build(h.p, std::vector<Real>(h.p.size(), 0.1f));
+  EXPECT_THROW(tree.build(h.p, h.r), std::invalid_argument);
+  EXPECT_TRUE(tree.empty());
+  EXPECT_FALSE(any_within(tree, h.p[0], 1));
+}
+
 TEST(HitPointKdTree, BadInputThrows) {
   Real nan = std::numeric_limits<Real>::quiet_NaN();
   HitPointKdTree tree;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 // Why pruning never loses a point that in_ball() accepts: for p inside a
 // node's bounds, the clamped point c = min(max(q, lo), hi) lies, per axis,
@@ -20,76 +21,147 @@ bool valid_radius(Real r) { return r >= 0 && std::isfinite(r); }
 }  // namespace
 
 void HitPointKdTree::build(const std::vector<Vec3>& positions, const std::vector<Real>& radii) {
-  if (positions.size() != radii.size())
+  if (positions.size() != radii.size()) {
+    nodes_.clear();
+    points_.clear();
     throw std::invalid_argument("hit point kd-tree: positions and radii differ in number");
-  if (positions.size() >= size_t(UINT32_MAX))
-    throw std::invalid_argument("hit point kd-tree: too many hit points for 32-bit indices");
-  for (size_t j = 0; j < positions.size(); ++j) {
-    if (!is_finite(positions[j]))
-      throw std::invalid_argument("hit point kd-tree: hit point position is not finite");
-    if (!valid_radius(radii[j]))
-      throw std::invalid_argument("hit point kd-tree: radius must be finite and >= 0");
   }
+  build(
+      positions.size(), [&](size_t j) { return positions[j]; }, [&](size_t j) { return radii[j]; });
+}
+
+void HitPointKdTree::start_build(size_t n) {
   nodes_.clear();
   points_.clear();
-  if (positions.empty()) return;
+  input_.clear();
+  if (n >= size_t(UINT32_MAX))
+    throw std::invalid_argument("hit point kd-tree: too many hit points for 32-bit indices");
+  input_.reserve(n);
+}
+
+void HitPointKdTree::add_point(uint32_t j, const Vec3& p, Real r) {
+  if (!is_finite(p) || !valid_radius(r)) {
+    input_.clear();
+    throw std::invalid_argument(!is_finite(p) ? "hit point kd-tree: hit point position is not finite"
+                                              : "hit point kd-tree: radius must be finite and >= 0");
+  }
+  input_.push_back({p, r, j});
+}
+
+void HitPointKdTree::finish_build() {
+  const size_t n = input_.size();
+  if (n == 0) return;
   // A tree of n points with leaves of >= kLeafSize / 2 points has fewer
   // than 4n / kLeafSize + 1 nodes.
-  nodes_.reserve(4 * positions.size() / kLeafSize + 1);
-  // The points are partitioned in place, in points_ itself: a subtree's
-  // points are one contiguous range at every stage of the build.
-  points_.resize(positions.size());
-  for (size_t j = 0; j < positions.size(); ++j) points_[j] = {positions[j], radii[j], uint32_t(j)};
-  build_node(0, uint32_t(points_.size()));
+  nodes_.reserve(4 * n / kLeafSize + 1);
+  points_.resize(n);
+  in_first_half_.resize(n);
+  number_buffer_.resize(n);
+  for (int axis = 0; axis < 3; ++axis) sort_on_axis(axis);
+  build_node(0, uint32_t(n));
 }
 
 namespace {
 
-// The strict total order of the median split on one axis: by coordinate,
-// equal coordinates by hit point number, so each half is one definite set.
-template <typename Point>
-struct AxisOrder {
-  Real Vec3::*coordinate;
-  bool operator()(const Point& a, const Point& b) const {
-    Real pa = a.p.*coordinate, pb = b.p.*coordinate;
-    return pa < pb || (pa == pb && a.index < b.index);
-  }
-};
-
 constexpr Real Vec3::*kCoordinates[3] = {&Vec3::x, &Vec3::y, &Vec3::z};
 
+static_assert(sizeof(Real) == sizeof(uint32_t), "monotone_bits holds a float coordinate in 32 bits");
+
+// A finite float's IEEE 754 bits made monotone: a < b exactly when
+// monotone_bits(a) < monotone_bits(b), equal floats equal bits (-0 is made
+// +0 first). A negative has all bits flipped, a positive its sign bit set.
+uint32_t monotone_bits(Real c) {
+  if (c == 0) c = 0;
+  uint32_t bits;
+  std::memcpy(&bits, &c, sizeof bits);
+  return (bits & 0x80000000u) ? ~bits : (bits | 0x80000000u);
+}
+
 }  // namespace
+
+// The median order on one axis (by coordinate, equal coordinates by hit
+// point number: a strict total order, so each half of a split is one
+// definite set): a least-significant-digit radix sort of the coordinates'
+// monotone bits, 11 bits a pass, which is stable, started in hit point
+// order.
+void HitPointKdTree::sort_on_axis(int axis) {
+  const size_t n = input_.size();
+  const Real Vec3::*coordinate = kCoordinates[axis];
+  std::vector<uint32_t>& order = by_axis_[axis];
+  order.resize(n);
+  keys_.resize(n);
+  key_buffer_.resize(n);
+  for (size_t j = 0; j < n; ++j) {
+    keys_[j] = monotone_bits(input_[j].p.*coordinate);
+    order[j] = uint32_t(j);
+  }
+  constexpr int kDigitBits = 11, kDigits = 1 << kDigitBits;
+  for (int shift = 0; shift < 32; shift += kDigitBits) {
+    uint32_t start[kDigits + 1] = {};
+    for (size_t k = 0; k < n; ++k) ++start[((keys_[k] >> shift) & (kDigits - 1)) + 1];
+    for (int d = 0; d < kDigits; ++d) start[d + 1] += start[d];
+    for (size_t k = 0; k < n; ++k) {
+      uint32_t to = start[(keys_[k] >> shift) & (kDigits - 1)]++;
+      key_buffer_[to] = keys_[k];
+      number_buffer_[to] = order[k];
+    }
+    keys_.swap(key_buffer_);
+    order.swap(number_buffer_);
+  }
+}
 
 uint32_t HitPointKdTree::build_node(uint32_t begin, uint32_t end) {
   uint32_t n = uint32_t(nodes_.size());
   nodes_.emplace_back();
-  auto first_point = points_.begin() + begin, last_point = points_.begin() + end;
-  Vec3 lo = first_point->p, hi = lo;
-  Real r_max = 0;
-  for (auto it = first_point; it != last_point; ++it) {
-    lo = min(lo, it->p);
-    hi = max(hi, it->p);
-    r_max = std::max(r_max, it->r);
+  // The bounds: per axis, the coordinates of the first and last point in that order.
+  Vec3 lo, hi;
+  for (int axis = 0; axis < 3; ++axis) {
+    lo.*kCoordinates[axis] = input_[by_axis_[axis][begin]].p.*kCoordinates[axis];
+    hi.*kCoordinates[axis] = input_[by_axis_[axis][end - 1]].p.*kCoordinates[axis];
   }
   nodes_[n].lo = lo;
   nodes_[n].hi = hi;
-  nodes_[n].r_max = r_max;
 
   if (end - begin <= kLeafSize) {
     // Points in hit point order, so the visiting order depends on the
-    // input alone, not on how nth_element permuted them on the way.
-    std::sort(first_point, last_point, [](const Point& a, const Point& b) { return a.index < b.index; });
+    // input alone.
+    auto first = by_axis_[0].begin() + begin, last = by_axis_[0].begin() + end;
+    std::sort(first, last);
+    Real r_max = 0;
+    for (uint32_t k = begin; k < end; ++k) {
+      points_[k] = input_[by_axis_[0][k]];
+      r_max = std::max(r_max, points_[k].r);
+    }
+    nodes_[n].r_max = r_max;
     nodes_[n].offset = begin;
     nodes_[n].count = end - begin;
     return n;
   }
 
-  // Median on the widest axis.
-  uint32_t mid = begin + (end - begin) / 2;
-  std::nth_element(first_point, points_.begin() + mid, last_point,
-                   AxisOrder<Point>{kCoordinates[max_dimension(hi - lo)]});
+  // Median on the widest axis: the first half of that axis's range. The
+  // other two ranges are split to match, each half kept in its order.
+  const int split = max_dimension(hi - lo);
+  const uint32_t mid = begin + (end - begin) / 2;
+  const std::vector<uint32_t>& split_order = by_axis_[split];
+  for (uint32_t k = begin; k < mid; ++k) in_first_half_[split_order[k]] = 1;
+  for (uint32_t k = mid; k < end; ++k) in_first_half_[split_order[k]] = 0;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (axis == split) continue;
+    std::vector<uint32_t>& order = by_axis_[axis];
+    uint32_t to_first = begin, to_second = mid;
+    for (uint32_t k = begin; k < end; ++k) {
+      uint32_t j = order[k];
+      bool first = in_first_half_[j] != 0;
+      number_buffer_[first ? to_first : to_second] = j;
+      to_first += first;
+      to_second += !first;
+    }
+    std::copy(number_buffer_.begin() + begin, number_buffer_.begin() + end, order.begin() + begin);
+  }
   build_node(begin, mid);
   uint32_t second = build_node(mid, end);
+  // Children were built depth first: the first one follows this node.
+  nodes_[n].r_max = std::max(nodes_[n + 1].r_max, nodes_[second].r_max);
   nodes_[n].offset = second;
   nodes_[n].count = 0;
   return n;

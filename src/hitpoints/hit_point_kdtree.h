@@ -4,9 +4,13 @@
 //
 // Nodes live in one array in depth-first order: a node's first child
 // follows it, the second is found by index. Each node splits its points at
-// the median along the largest axis of their bounds (std::nth_element,
-// ties broken by hit point number, so one input gives one tree), down to
-// leaves of at most kLeafSize points. Every node keeps the bounds of its
+// the median along the largest axis of their bounds (ties broken by hit
+// point number, so one input gives one tree), down to leaves of at most
+// kLeafSize points. The build sorts the points once per axis (a stable
+// radix sort of the coordinates' bits in hit point order) and keeps each
+// subtree's points in all three orders: a node's bounds are the ends of
+// its ranges, its median split is the first half of one range, and the
+// other two are split by a stable partition, so no node compares points. Every node keeps the bounds of its
 // points and the largest radius r_max in its subtree; a query q reaches
 // into a subtree only if q lies within r_max of those bounds, i.e. inside
 // the bounds inflated by r_max.
@@ -63,8 +67,18 @@ class HitPointKdTree {
   // Builds over hit points j = 0 .. n-1 at positions[j] with radii[j],
   // replacing the old tree (its memory is reused). Positions must be
   // finite, radii finite and >= 0, the two vectors of one size (fewer than
-  // 2^32 points); otherwise std::invalid_argument.
+  // 2^32 points); otherwise std::invalid_argument, and the tree is left
+  // empty.
   void build(const std::vector<Vec3>& positions, const std::vector<Real>& radii);
+
+  // The same tree with hit point j at position_of(j) and radius radius_of(j),
+  // j = 0 .. n-1, read once each (no copy of the inputs is made first).
+  template <typename PositionOf, typename RadiusOf>
+  void build(size_t n, PositionOf&& position_of, RadiusOf&& radius_of) {
+    start_build(n);
+    for (size_t j = 0; j < n; ++j) add_point(uint32_t(j), position_of(j), radius_of(j));
+    finish_build();
+  }
 
   // Calls visit(j), j the uint32_t hit point number, for every hit point
   // with q within its own radius r_j of p_j.
@@ -142,12 +156,29 @@ class HitPointKdTree {
   template <typename Reach, typename Visit>
   bool traverse(const Vec3& q, const Reach& reach, Visit&& visit) const;
 
-  // Builds the subtree over points_[begin, end) (reordering them) and
-  // returns its node index.
+  // The build in three steps: checks n and empties the tree; checks and
+  // appends one point; builds.
+  void start_build(size_t n);
+  void add_point(uint32_t j, const Vec3& p, Real r);
+  void finish_build();
+
+  // Fills by_axis_[axis] with the hit point numbers in the median order on
+  // that axis.
+  void sort_on_axis(int axis);
+
+  // Builds the subtree over positions [begin, end) of the three orders,
+  // writing its points to points_[begin, end), and returns its node index.
   uint32_t build_node(uint32_t begin, uint32_t end);
 
   std::vector<Node> nodes_;
   std::vector<Point> points_;
+  // The build's working memory, kept for the next build: the points in hit
+  // point order, the three orders, whether a point lies in the first half
+  // of the split being made, and the sort's and partition's buffers.
+  std::vector<Point> input_;
+  std::vector<uint32_t> by_axis_[3];
+  std::vector<uint8_t> in_first_half_;
+  std::vector<uint32_t> keys_, key_buffer_, number_buffer_;
 };
 
 template <typename Reach, typename Visit>

@@ -19,11 +19,19 @@ constexpr int kEyeRouletteStart = 3;
 }  // namespace
 
 EyePass trace_eye_pass(const RenderContext& ctx, uint64_t seed, int64_t iteration, int max_depth) {
-  const size_t pixels = size_t(ctx.width) * size_t(ctx.height);
   EyePass pass;
+  trace_eye_pass(ctx, seed, iteration, max_depth, &pass);
+  return pass;
+}
+
+void trace_eye_pass(const RenderContext& ctx, uint64_t seed, int64_t iteration, int max_depth, EyePass* out) {
+  EyePass& pass = *out;
+  const size_t pixels = size_t(ctx.width) * size_t(ctx.height);
   pass.hit_point_of_pixel.assign(pixels, -1);
   pass.emission.assign(pixels, Rgb());
+  pass.hit_points.clear();
   pass.hit_points.reserve(pixels);
+  pass.rays = 0;
   const uint64_t iteration_seed = mix_seed(seed, uint64_t(iteration));
   for (int y = 0; y < ctx.height; ++y) {
     for (int x = 0; x < ctx.width; ++x) {
@@ -62,7 +70,6 @@ EyePass trace_eye_pass(const RenderContext& ctx, uint64_t seed, int64_t iteratio
       }
     }
   }
-  return pass;
 }
 
 void count_eye_pass(const EyePass& pass, EyePassCounters* counters) {

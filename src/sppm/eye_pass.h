@@ -34,5 +34,8 @@ void add_counters(const EyePassCounters& counters, JsonObject* out);
 // Deterministic in (seed, iteration): pixel (x, y) draws from its own stream.
 // max_depth bounds the specular bounces before the ray is given up.
 EyePass trace_eye_pass(const RenderContext& ctx, uint64_t seed, int64_t iteration, int max_depth);
+// The same into *pass, replacing its contents and reusing its memory (the
+// renderer's loop: no allocation once the first iteration has run).
+void trace_eye_pass(const RenderContext& ctx, uint64_t seed, int64_t iteration, int max_depth, EyePass* pass);
 
 }  // namespace ps

@@ -30,7 +30,7 @@ void SppmRenderer::run_iteration(const Deadline& deadline) {
 
   // 1. Eye pass.
   Timer t;
-  eye_ = trace_eye_pass(ctx_, settings_.seed, i, settings_.max_depth);
+  trace_eye_pass(ctx_, settings_.seed, i, settings_.max_depth, &eye_);
   for (size_t p = 0; p < emission_sum_.size(); ++p) emission_sum_[p] += eye_.emission[p];
   if (i == 1) fix_initial_radius();
   count_eye_pass(eye_, &stats_.eye);
@@ -98,16 +98,11 @@ void SppmRenderer::fix_initial_radius() {
 }
 
 void SppmRenderer::build_tree() {
-  std::vector<Vec3> positions;
-  std::vector<Real> radii;
-  positions.reserve(eye_.hit_points.size());
-  radii.reserve(eye_.hit_points.size());
-  for (const HitPoint& hp : eye_.hit_points) {
-    positions.push_back(hp.p);
-    radii.push_back(Real(pixels_[size_t(hp.pixel)].R));
-  }
-  tree_.build(positions, radii);
-  sums_.reset(eye_.hit_points.size());
+  const std::vector<HitPoint>& hit_points = eye_.hit_points;
+  tree_.build(
+      hit_points.size(), [&](size_t j) { return hit_points[j].p; },
+      [&](size_t j) { return Real(pixels_[size_t(hit_points[j].pixel)].R); });
+  sums_.reset(hit_points.size());
 }
 
 // The paper's maps (Sections 3.1-3.3) from this iteration's hit points and

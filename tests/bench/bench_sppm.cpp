@@ -67,6 +67,9 @@ int main(int argc, char** argv) {
         uniform_passes > 0 && chain_passes > 0 && uniform_photon_s > 0
             ? (t.chain_photon / chain_passes) / (uniform_photon_s / uniform_passes)
             : 0.0);
+    // UPS's cost per iteration outside the photon pass (issue 13, part 3).
+    std::printf("overhead_per_iteration: eye_s=%.4f kdtree_s=%.4f statistics_s=%.4f total_s=%.4f\n", t.eye / n,
+                t.tree / n, t.update / n, (t.eye + t.tree + t.update) / n);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_sppm: %s\n", e.what());
