@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
             ? (t.chain_photon / chain_passes) / (uniform_photon_s / uniform_passes)
             : 0.0);
     // UPS's cost per iteration outside the photon pass (issue 13, part 3).
-    std::printf("overhead_per_iteration: eye_s=%.4f kdtree_s=%.4f statistics_s=%.4f total_s=%.4f\n", t.eye / n,
+    std::printf("overhead_per_iteration: eye_s=%.5f kdtree_s=%.5f statistics_s=%.5f total_s=%.5f\n", t.eye / n,
                 t.tree / n, t.update / n, (t.eye + t.tree + t.update) / n);
     return 0;
   } catch (const std::exception& e) {

@@ -12,7 +12,7 @@
 #   3. at 160x120 (12.5K / 6.25K photons per pass): ours' chain step in UPS
 #      paths (chain_step_ups_paths) and UPS's eye_s + kdtree_s per iteration;
 #   4. UPS's per-iteration overhead outside the photon pass (eye pass, kd-tree,
-#      statistics), Door 160x120, 12.5K photons, 10 iterations, median of 5 runs.
+#      statistics), Door 160x120, 12.5K photons, 40 iterations, median of 5 runs.
 set -euo pipefail
 build=${1:-build}
 cd "$(dirname "$0")/../.."
@@ -44,10 +44,10 @@ echo "== a chain step in UPS paths, and UPS's per-iteration overhead (160x120; i
 "$build/bench_sppm" scenes/door.gltf 160 120 12500 4 ours
 "$build/bench_sppm" scenes/darkroom.gltf 160 120 6250 4 ours
 "$build/bench_sppm" scenes/door.gltf 160 120 12500 10 ups
-echo "== UPS per-iteration overhead outside the photon pass (Door 160x120, 12.5K photons; issue 13 part 3)"
+echo "== UPS per-iteration overhead outside the photon pass (Door 160x120, 12.5K photons, 40 iterations; issue 13 part 3)"
 overheads=()
 for run in 1 2 3 4 5; do
-  line=$("$build/bench_sppm" scenes/door.gltf 160 120 12500 10 ups | grep '^overhead_per_iteration:')
+  line=$("$build/bench_sppm" scenes/door.gltf 160 120 12500 40 ups | grep '^overhead_per_iteration:')
   echo "  run $run: ${line#overhead_per_iteration: }"
   overheads+=("$(echo "$line" | sed 's/.*total_s=\([0-9.]*\).*/\1/')")
 done
