@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "geometry/triangle_sampling.h"
 #include "render/pt/path_tracer.h"
 #include "scene_builders.h"
 #include "view_factor.h"
@@ -127,6 +128,37 @@ TEST(PathTracer, SameSeedGivesBitIdenticalImage) {
   Rendered a = render(scene, cam, 12, 4, 11), b = render(scene, cam, 12, 4, 11), c = render(scene, cam, 12, 4, 12);
   EXPECT_EQ(a.image.rgb, b.image.rgb);
   EXPECT_NE(a.image.rgb, c.image.rgb);
+}
+
+// The emitter table keeps each emitter's unit normal and p_l / A, computed
+// once (issue 13, part 4): a light sample must be the very bits of sampling
+// its triangle afresh, as before, so no path-traced or photon pixel moves.
+TEST(PathTracer, LightSamplesAreTheBitsOfSamplingTheTriangleAfresh) {
+  Scene scene;
+  uint32_t wall = testing::add_material(scene, diffuse(0.5));
+  uint32_t lamp = testing::add_material(scene, diffuse(0.0, Rgb(4.0, 2.0, 1.0)));
+  uint32_t dim = testing::add_material(scene, diffuse(0.0, Rgb(0.5)));
+  add_room(scene, Vec3(-1, -1, -1), Vec3(1, 1, 1), wall);
+  add_quad(scene, Vec3(-0.3f, 0.99f, -0.3f), Vec3(0.3f, 0.97f, -0.3f), Vec3(0.31f, 0.9f, 0.3f),
+           Vec3(-0.3f, 0.99f, 0.3f), lamp);
+  add_quad(scene, Vec3(0.9f, -0.5f, 0.1f), Vec3(0.9f, -0.5f, 0.1003f), Vec3(0.9001f, -0.4997f, 0.1003f),
+           Vec3(0.9f, -0.4997f, 0.1f), dim);
+  EmitterTable table = build_emitter_table(scene);
+  ASSERT_EQ(table.triangle.size(), 4u);
+  Rng rng(3, 0);
+  for (int i = 0; i < 2000; ++i) {
+    double u_pick = rng.uniform_double();
+    Real u1 = rng.uniform(), u2 = rng.uniform();
+    EmitterPoint e = sample_emitter_point(scene, table, u_pick, u1, u2);
+    int32_t t = table.triangle[e.entry];
+    Hit fresh = sample_point_on_triangle(scene.triangles[size_t(t)], t, u1, u2);
+    ASSERT_EQ(e.hit.triangle, t);
+    ASSERT_TRUE(e.hit.p == fresh.p && e.hit.p_error == fresh.p_error && e.hit.ng == fresh.ng) << "sample " << i;
+    ASSERT_TRUE(e.hit.b0 == fresh.b0 && e.hit.b1 == fresh.b1 && e.hit.b2 == fresh.b2) << "sample " << i;
+    ASSERT_EQ(e.pdf_area, table.pdf[e.entry] / table.area[e.entry]);
+    ASSERT_EQ(emitter_pdf_area(table, t), table.pdf[e.entry] / table.area[e.entry]);
+  }
+  EXPECT_EQ(emitter_pdf_area(table, 0), 0.0);  // a wall
 }
 
 }  // namespace

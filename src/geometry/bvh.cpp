@@ -37,55 +37,38 @@ bool closer(const TriangleHit& h, int32_t number, const TriangleHit& best, int32
   return best_number < 0 || h.t < best.t || (h.t == best.t && number < best_number);
 }
 
-// Visits the leaves whose boxes the ray's [tmin, tmax] overlaps, nearer
-// box first; `tmax` may shrink during the walk (it is re-read at every
-// step). visit_leaf(first, count) returns true to stop. Both children's
-// boxes are tested at their parent (they lie side by side); of two hit
-// boxes the one the ray enters first is walked first and the other is
-// deferred with its entry distance, which is compared again with the then
-// current tmax when it is taken up: the same test as a slab test at that
-// time, since the box's exit already passed.
+// Visits the leaves whose boxes the ray's [tmin, tmax] overlaps; `tmax`
+// may shrink during the walk (it is re-read at every node). visit_leaf(first,
+// count) returns true to stop. A node's box is tested when the node is
+// taken up, against the then current tmax; of an interior node's two
+// children the one on the ray's near side of the split axis is walked first
+// (the first child holds the lower centroids, so a negative direction walks
+// the second first) and the other is deferred on the stack. Which children
+// are visited first changes no answer (the tie rule above), only the time:
+// this order beat testing both children at their parent and ordering them
+// by entry distance, in the path tracer and on bench_trace's rays alike
+// (notes/design.md, "Speed").
 template <class VisitLeaf>
 void traverse(const std::vector<BvhNode>& nodes, const Ray& ray, const Real& tmax, VisitLeaf visit_leaf) {
   if (nodes.empty()) return;
   SlabRay slab(ray);
   Real prune_tmin = ray.tmin - std::abs(ray.tmin) * kPruneMargin;
-  auto prune_tmax = [&tmax] { return tmax + tmax * kPruneMargin; };
-  struct Deferred {
-    uint32_t node;
-    Real entry;
-  };
-  Deferred stack[kBvhStackSize];
+  uint32_t stack[kBvhStackSize];
   int size = 0;
-  Real entry;
-  if (!slab_test(nodes[0].bounds, slab, prune_tmin, prune_tmax(), &entry)) return;
   uint32_t current = 0;
   for (;;) {
     const BvhNode& node = nodes[current];
-    if (node.count == 0) {
-      uint32_t first = node.offset;
-      Real limit = prune_tmax(), entry0, entry1;
-      bool hit0 = slab_test(nodes[first].bounds, slab, prune_tmin, limit, &entry0);
-      bool hit1 = slab_test(nodes[first + 1].bounds, slab, prune_tmin, limit, &entry1);
-      if (hit0 && hit1) {
-        bool second_first = entry1 < entry0;
-        stack[size++] = second_first ? Deferred{first, entry0} : Deferred{first + 1, entry1};
-        current = second_first ? first + 1 : first;
+    if (slab_test(node.bounds, slab, prune_tmin, tmax + tmax * kPruneMargin)) {
+      if (node.count == 0) {
+        bool second_first = slab.is_neg[node.axis] != 0;
+        stack[size++] = second_first ? node.offset : node.offset + 1;
+        current = second_first ? node.offset + 1 : node.offset;
         continue;
       }
-      if (hit0 || hit1) {
-        current = hit0 ? first : first + 1;
-        continue;
-      }
-    } else if (visit_leaf(node.offset, node.count)) {
-      return;
+      if (visit_leaf(node.offset, node.count)) return;
     }
-    // Take up the deferred boxes the ray can still reach before tmax.
-    do {
-      if (size == 0) return;
-      --size;
-    } while (stack[size].entry > prune_tmax());
-    current = stack[size].node;
+    if (size == 0) return;
+    current = stack[--size];
   }
 }
 

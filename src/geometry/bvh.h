@@ -1,10 +1,9 @@
 // Bounding volume hierarchy over a list of triangles (hand-written, pbrt
-// style): binned SAH build, then a flattened node array in depth-first
-// order (the near/first child follows its parent, the second child is
-// found by offset), traversed with a small fixed stack, nearer child first,
-// with the ray's precomputed inverse direction. Degenerate triangles are
-// left out; every other triangle keeps its number (its index in the list)
-// in the hits.
+// style): binned SAH build, then a flattened node array (the two children
+// of an interior node side by side), traversed with a small fixed stack,
+// the child on the ray's near side of the split axis first, with the ray's
+// precomputed inverse direction. Degenerate triangles are left out; every
+// other triangle keeps its number (its index in the list) in the hits.
 //
 // Left out are the triangles flagged in `degenerate` (the scene reader's
 // Scene::degenerate) and those whose float normal is zero or not finite

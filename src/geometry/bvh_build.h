@@ -16,7 +16,7 @@ struct BvhNode {
   Aabb bounds;
   uint32_t offset = 0;  // leaf: first triangle (tree order); interior: index of the first child (the second follows)
   uint16_t count = 0;   // triangles in a leaf; 0 marks an interior node
-  uint8_t axis = 0;     // interior: split axis (the first child holds the lower centroids)
+  uint8_t axis = 0;     // interior: split axis (the first child holds the lower centroids; the ray's sign on it orders the walk)
   uint8_t unused = 0;
 };
 static_assert(sizeof(BvhNode) == 32, "BvhNode should stay 32 bytes");

@@ -34,8 +34,26 @@ struct WatertightRay {
 };
 
 // False (nothing to trace) when the direction is zero or not finite:
-// the shear divides by the largest direction component.
-bool make_watertight_ray(const Ray& ray, WatertightRay* out);
+// the shear divides by the largest direction component. Inline: every
+// query makes one, and the scenes are small enough for it to count.
+inline bool make_watertight_ray(const Ray& ray, WatertightRay* out) {
+  if (!is_finite(ray.d)) return false;
+  int kz = max_dimension(abs(ray.d));
+  if (ray.d[kz] == 0) return false;
+  // Cyclic (kx, ky, kz) keeps the handedness, so det's sign follows the winding.
+  int kx = kz == 2 ? 0 : kz + 1;
+  int ky = kx == 2 ? 0 : kx + 1;
+  out->o = ray.o;
+  out->kx = kx;
+  out->ky = ky;
+  out->kz = kz;
+  // One division: the shear is the same for every triangle of the ray, so
+  // its rounding cannot open gaps between them.
+  out->sz = 1 / ray.d[kz];
+  out->sx = -ray.d[kx] * out->sz;
+  out->sy = -ray.d[ky] * out->sz;
+  return true;
+}
 
 struct TriangleHit {
   Real t = kInfinity;

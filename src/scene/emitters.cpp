@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "geometry/triangle_intersect.h"
 #include "geometry/triangle_sampling.h"
 #include "math/sampling.h"
 
@@ -27,12 +28,14 @@ EmitterTable build_emitter_table(const Scene& scene) {
     table.entry_of[t] = int32_t(table.triangle.size());
     table.triangle.push_back(int32_t(t));
     table.area.push_back(area);
+    table.normal.push_back(unit_normal(scene.triangles[t]));
     power.push_back(p);
     table.total_power += p;
   }
   double running = 0;
   for (double p : power) {
     table.pdf.push_back(p / table.total_power);
+    table.pdf_area.push_back(table.pdf.back() / table.area[table.pdf.size() - 1]);
     running += p / table.total_power;
     table.cdf.push_back(running);
   }
@@ -49,14 +52,14 @@ EmitterPoint sample_emitter_point(const Scene& scene, const EmitterTable& table,
   e.entry = table.pick(u_pick);
   int32_t t = table.triangle[e.entry];
   const Triangle& tri = scene.triangles[size_t(t)];
-  e.hit = sample_point_on_triangle(tri, t, u1, u2);
-  e.pdf_area = table.pdf[e.entry] / table.area[e.entry];
+  e.hit = sample_point_on_triangle(tri, table.normal[e.entry], t, u1, u2);
+  e.pdf_area = table.pdf_area[e.entry];
   return e;
 }
 
 double emitter_pdf_area(const EmitterTable& table, int32_t triangle) {
   int32_t entry = table.entry_of[size_t(triangle)];
-  return entry < 0 ? 0.0 : table.pdf[size_t(entry)] / table.area[size_t(entry)];
+  return entry < 0 ? 0.0 : table.pdf_area[size_t(entry)];
 }
 
 }  // namespace ps

@@ -19,6 +19,8 @@ struct EmitterTable {
   std::vector<double> area;        // its area A
   std::vector<double> pdf;         // probability p_l of choosing it
   std::vector<double> cdf;         // running sum of pdf, cdf.back() == 1
+  std::vector<double> pdf_area;    // pdf / area: the density per unit area, divided once
+  std::vector<Vec3> normal;        // its unit_normal, computed once (the same bits as per sample)
   std::vector<int32_t> entry_of;   // per scene triangle: its entry, or -1
   double total_power = 0;          // sum of luminance(pi * A * L_e * sides)
 

@@ -10,7 +10,9 @@
 #      The paper's Table 1 (visible shares, UPS / RAPT / ours):
 #      Door 1.5 / 36.4 / 43.7 %, Dark Room 23.6 / 61.9 / 71.2 %, Cornell 72.1 / 84.7 / 83.2 %;
 #   3. at 160x120 (12.5K / 6.25K photons per pass): ours' chain step in UPS
-#      paths (chain_step_ups_paths) and UPS's eye_s + kdtree_s per iteration.
+#      paths (chain_step_ups_paths) and UPS's eye_s + kdtree_s per iteration;
+#   4. the path tracer (bench_pt): samples (camera paths) per CPU second at
+#      128x72, 32 paths per pixel, median of 5 renders, per scene.
 set -euo pipefail
 build=${1:-build}
 cd "$(dirname "$0")/../.."
@@ -42,3 +44,7 @@ echo "== a chain step in UPS paths, and UPS's per-iteration overhead (160x120; i
 "$build/bench_sppm" scenes/door.gltf 160 120 12500 4 ours
 "$build/bench_sppm" scenes/darkroom.gltf 160 120 6250 4 ours
 "$build/bench_sppm" scenes/door.gltf 160 120 12500 10 ups
+echo "== the path tracer: samples per CPU second at 128x72 (bench_pt, median of 5; issue 13 part 4)"
+for scene in door darkroom cornell; do
+  "$build/bench_pt" "scenes/$scene.gltf" 128 72 32 5
+done
