@@ -13,6 +13,8 @@
 #      paths (chain_step_ups_paths) and UPS's eye_s + kdtree_s per iteration;
 #   4. UPS's per-iteration overhead outside the photon pass (eye pass, kd-tree,
 #      statistics), Door 160x120, 12.5K photons, 40 iterations, median of 5 runs.
+#   5. the path tracer (bench_pt): samples (camera paths) per CPU second at
+#      128x72, 32 paths per pixel, median of 5 renders, per scene.
 set -euo pipefail
 build=${1:-build}
 cd "$(dirname "$0")/../.."
@@ -52,3 +54,7 @@ for run in 1 2 3 4 5; do
   overheads+=("$(echo "$line" | sed 's/.*total_s=\([0-9.]*\).*/\1/')")
 done
 echo "  median total_s: $(printf '%s\n' "${overheads[@]}" | sort -g | sed -n 3p)"
+echo "== the path tracer: samples per CPU second at 128x72 (bench_pt, median of 5; issue 13 part 4)"
+for scene in door darkroom cornell; do
+  "$build/bench_pt" "scenes/$scene.gltf" 128 72 32 5
+done
