@@ -43,14 +43,16 @@ TEST(PathTargets, PaperVisibilityUsesTheFixedRadius) {
 
 TEST(PathTargets, ScalarImportanceIsTheLargestMOverAllBounces) {
   TwoHitPoints s;
-  const Real r_vis = Real(0.2);
-  EXPECT_DOUBLE_EQ(scalar_importance_of_path(path_of({{Vec3(0.1f, 0, 0), kDown, Rgb(1.0)}}), s.hps, s.tree, r_vis, s.m), 0.2);
+  MaxImportanceGrid grid;
+  grid.build(s.hps, s.m, Real(0.2));  // r_vis
+  EXPECT_DOUBLE_EQ(scalar_importance_of_path(path_of({{Vec3(0.1f, 0, 0), kDown, Rgb(1.0)}}), grid), 0.2);
   // A second bounce near the other hit point raises M to its m.
   PhotonPath two = path_of({{Vec3(0.1f, 0, 0), kDown, Rgb(1.0)}, {Vec3(0.9f, 0, 0), kDown, Rgb(0.5)}});
-  EXPECT_DOUBLE_EQ(scalar_importance_of_path(two, s.hps, s.tree, r_vis, s.m), 0.7);
+  EXPECT_DOUBLE_EQ(scalar_importance_of_path(two, grid), 0.7);
   // From behind, or out of reach: U = 0, so M U = 0.
   PhotonPath behind = path_of({{Vec3(0.9f, 0, 0), -kDown, Rgb(1.0)}, {Vec3(0.5f, 0, 0), kDown, Rgb(1.0)}});
-  EXPECT_DOUBLE_EQ(scalar_importance_of_path(behind, s.hps, s.tree, r_vis, s.m), 0.0);
+  EXPECT_DOUBLE_EQ(scalar_importance_of_path(behind, grid), 0.0);
+  EXPECT_DOUBLE_EQ(scalar_importance_of_path(PhotonPath{}, grid), 0.0);
 }
 
 }  // namespace

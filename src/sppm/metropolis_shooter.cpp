@@ -28,6 +28,7 @@ struct MetropolisShooter::PassView {
   const std::vector<HitPoint>& hit_points;
   const HitPointKdTree& tree;
   Real r_vis;
+  const MaxImportanceGrid& grid;  // ours: the hit points with their m, for M(p)
 };
 
 MetropolisShooter::MetropolisShooter(const RenderContext& ctx, PhotonShooting method, const MetropolisSettings& settings,
@@ -46,7 +47,7 @@ MetropolisShooter::MetropolisShooter(const RenderContext& ctx, PhotonShooting me
 void MetropolisShooter::evaluate(ChainPath& p, const PassView& view) const {
   p.F = method_ == PhotonShooting::rapt
             ? (visible_under_gather_radii(p.path, view.hit_points, view.tree) ? 1.0 : 0.0)
-            : scalar_importance_of_path(p.path, view.hit_points, view.tree, view.r_vis, m_of_pixel_);
+            : scalar_importance_of_path(p.path, view.grid);
 }
 
 // The traced candidates visible under r_vis (Table 1's second definition).
@@ -74,7 +75,8 @@ ChainPassRecord MetropolisShooter::run_pass(int64_t iteration, int64_t steps, co
 
   record_ = ChainPassRecord{};
   record_.iteration = iteration;
-  PassView view{hit_points, tree, r_vis};
+  if (method_ == PhotonShooting::ours) grid_.build(hit_points, m_of_pixel_, r_vis);
+  PassView view{hit_points, tree, r_vis, grid_};
   auto trace_and_evaluate = [&](ChainPath& p) {
     trace_photon_path(ctx_, p.u.data(), max_depth_, &p.path);
     evaluate(p, view);

@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "hitpoints/max_importance_grid.h"
 #include "metropolis/normalization.h"
 #include "metropolis/replica_exchange_chain.h"
 #include "render/render_context.h"
@@ -128,6 +129,7 @@ class MetropolisShooter {
   uint64_t uniform_paths_ = 0, uniform_visible_ = 0;  // RAPT's running ratio
   uint64_t candidates_seen_ = 0;
   std::vector<double> m_of_pixel_;
+  MaxImportanceGrid grid_;  // this pass's hit points with their m (ours)
   ChainPassRecord record_;
 };
 

@@ -1,7 +1,5 @@
 #include "sppm/path_targets.h"
 
-#include <algorithm>
-
 namespace ps {
 
 namespace {
@@ -24,15 +22,9 @@ bool visible_under_radius(const PhotonPath& path, const std::vector<HitPoint>& h
   return false;
 }
 
-double scalar_importance_of_path(const PhotonPath& path, const std::vector<HitPoint>& hit_points,
-                                 const HitPointKdTree& tree, Real r_vis, const std::vector<double>& m_of_pixel) {
+double scalar_importance_of_path(const PhotonPath& path, const MaxImportanceGrid& grid) {
   double M = 0;
-  for (const PhotonDeposit& d : path.deposits) {
-    tree.for_each_within(d.p, r_vis, [&](uint32_t j) {
-      const HitPoint& hp = hit_points[j];
-      if (faces(d, hp)) M = std::max(M, m_of_pixel[size_t(hp.pixel)]);
-    });
-  }
+  for (const PhotonDeposit& d : path.deposits) M = grid.max_facing_within(d.p, d.wi, M);
   return M;
 }
 

@@ -1,0 +1,252 @@
+// The max-m query of the paper's M(p) (hitpoints/max_importance_grid.h)
+// against brute force: every hit point visited, in_ball() and the facing
+// test applied, the largest m kept. Equality is exact (EXPECT_EQ on
+// doubles): the grid must return the very value, not a close one. Random
+// clouds and surfaces, ties, all-zero m, points exactly at the radius,
+// lattices whose points sit on cell boundaries, tiny and huge radii, queries
+// far outside, the empty grid, and the refusals.
+#include "hitpoints/max_importance_grid.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+#include "hitpoints/hit_point_kdtree.h"
+#include "math/rng.h"
+
+namespace ps {
+namespace {
+
+double brute_force(const std::vector<HitPoint>& hps, const std::vector<double>& m, Real r, const Vec3& q,
+                   const Vec3& w, double best) {
+  for (const HitPoint& hp : hps)
+    if (in_ball(q, hp.p, r) && dot(w, hp.n) > 0) best = std::max(best, m[size_t(hp.pixel)]);
+  return best;
+}
+
+Vec3 random_unit(Rng& rng) {
+  for (;;) {
+    Vec3 v(2 * rng.uniform() - 1, 2 * rng.uniform() - 1, 2 * rng.uniform() - 1);
+    Real l = length(v);
+    if (l > Real(0.1) && l <= 1) return v / l;
+  }
+}
+
+// n hit points, one per pixel, m from `levels` distinct values (ties when
+// levels < n; level 0 is m = 0).
+struct Cloud {
+  std::vector<HitPoint> hps;
+  std::vector<double> m;
+};
+
+Cloud random_cloud(Rng& rng, int n, int levels, bool on_planes) {
+  Cloud c;
+  for (int j = 0; j < n; ++j) {
+    HitPoint hp;
+    hp.pixel = j;
+    if (on_planes) {  // two facing walls and a floor, as a room's surfaces
+      int wall = int(rng.uniform() * 3);
+      Real a = rng.uniform() * 4 - 2, b = rng.uniform() * 4 - 2;
+      hp.p = wall == 0 ? Vec3(a, 0, b) : wall == 1 ? Vec3(-1, a, b) : Vec3(Real(-0.95), a, b);
+      hp.n = wall == 0 ? Vec3(0, 1, 0) : wall == 1 ? Vec3(-1, 0, 0) : Vec3(1, 0, 0);
+    } else {
+      hp.p = Vec3(rng.uniform() * 3 - 1, rng.uniform() * 2, rng.uniform() - 5);
+      hp.n = random_unit(rng);
+    }
+    c.hps.push_back(hp);
+    c.m.push_back(double(int(rng.uniform() * levels)) / levels);
+  }
+  return c;
+}
+
+// Compares grid and brute force on `queries` queries near the points
+// (jittered copies of hit points) and uniform in a box around them, with
+// `best` 0 or random.
+int compare_on_queries(const Cloud& c, Real r, Rng& rng, int queries) {
+  MaxImportanceGrid grid;
+  grid.build(c.hps, c.m, r);
+  int found = 0;
+  for (int i = 0; i < queries; ++i) {
+    Vec3 q;
+    if (i % 2 == 0 && !c.hps.empty()) {
+      const HitPoint& hp = c.hps[size_t(rng.uniform() * Real(c.hps.size())) % c.hps.size()];
+      q = hp.p + random_unit(rng) * (r * 2 * rng.uniform());
+    } else {
+      q = Vec3(rng.uniform() * 5 - 2, rng.uniform() * 4 - 2, rng.uniform() * 8 - 6);
+    }
+    Vec3 w = random_unit(rng);
+    double best = i % 3 == 0 ? double(rng.uniform()) : 0.0;
+    double expected = brute_force(c.hps, c.m, r, q, w, best);
+    double got = grid.max_facing_within(q, w, best);
+    EXPECT_EQ(got, expected) << "query " << i << " r " << r;
+    found += expected > best;
+  }
+  return found;
+}
+
+TEST(MaxImportanceGrid, EqualsBruteForceOnRandomCloudsAndSurfaces) {
+  Rng rng(13);
+  for (bool planes : {false, true}) {
+    for (int levels : {2, 7, 1000}) {
+      Cloud c = random_cloud(rng, 3000, levels, planes);
+      for (Real r : {Real(0.01), Real(0.05), Real(0.2), Real(1.5)}) {
+        int found = compare_on_queries(c, r, rng, 2000);
+        // The queries must exercise the search: some raise best, some not.
+        EXPECT_GT(found, 50) << "r " << r;
+        EXPECT_LT(found, 2000) << "r " << r;
+      }
+    }
+  }
+}
+
+TEST(MaxImportanceGrid, AllZeroMGivesBestAndEmptyGridGivesBest) {
+  Rng rng(5);
+  Cloud c = random_cloud(rng, 500, 1, false);  // one level: every m is 0
+  compare_on_queries(c, Real(0.3), rng, 500);
+  MaxImportanceGrid grid;
+  grid.build(c.hps, c.m, Real(0.3));
+  EXPECT_EQ(grid.max_facing_within(c.hps[0].p, c.hps[0].n, 0.0), 0.0);
+  EXPECT_EQ(grid.max_facing_within(c.hps[0].p, c.hps[0].n, 0.25), 0.25);
+  MaxImportanceGrid empty;
+  EXPECT_EQ(empty.max_facing_within(Vec3(), Vec3(0, 1, 0), 0.0), 0.0);
+  empty.build({}, {}, Real(1));
+  EXPECT_EQ(empty.max_facing_within(Vec3(), Vec3(0, 1, 0), 0.5), 0.5);
+  EXPECT_EQ(empty.size(), 0u);
+}
+
+// Points at distance exactly r (closed ball: counted) and one float beyond
+// (not counted), on every axis and both sides, among larger m that face
+// away or lie just outside.
+TEST(MaxImportanceGrid, PointsExactlyAtTheRadiusCount) {
+  const Real r = Real(0.25);  // q + r and q - r exact in float below
+  const Vec3 q(Real(1.5), Real(-0.75), Real(2));
+  const Vec3 w(0, 0, 1);
+  for (int axis = 0; axis < 3; ++axis) {
+    for (Real sign : {Real(1), Real(-1)}) {
+      Vec3 at = q, beyond = q, behind = q;
+      at[axis] += sign * r;
+      beyond[axis] = std::nextafter(at[axis], at[axis] + sign);
+      behind[axis] -= sign * r / 2;
+      ASSERT_TRUE(in_ball(q, at, r));
+      ASSERT_FALSE(in_ball(q, beyond, r));
+      std::vector<HitPoint> hps = {HitPoint{at, w, Rgb(), 0, 0}, HitPoint{beyond, w, Rgb(), 0, 1},
+                                   HitPoint{behind, -w, Rgb(), 0, 2}};
+      std::vector<double> m = {0.5, 0.9, 0.8};
+      MaxImportanceGrid grid;
+      grid.build(hps, m, r);
+      EXPECT_EQ(grid.max_facing_within(q, w, 0.0), 0.5) << "axis " << axis << " sign " << sign;
+      EXPECT_EQ(grid.max_facing_within(q, -w, 0.0), 0.8) << "axis " << axis << " sign " << sign;
+      EXPECT_EQ(grid.max_facing_within(q, Vec3(0, 1, 0), 0.0), 0.0);  // dot = 0 does not face
+    }
+  }
+}
+
+// Points exactly r from queries at random places of the grid's cells (q on
+// a 2^-12 grid in [0, 16)^3, so q +/- r is exact and the queries are far
+// apart): some queries sit where their point at r is just under half a
+// cell away, the case the 8-cell choice must cover.
+TEST(MaxImportanceGrid, PointsAtTheRadiusAroundRandomQueries) {
+  const Real r = Real(0.25);
+  Rng rng(21);
+  std::vector<Vec3> queries;
+  Cloud c;
+  for (int i = 0; i < 3000; ++i) {
+    Vec3 q(Real(int(rng.uniform() * 65536)) * Real(0x1p-12), Real(int(rng.uniform() * 65536)) * Real(0x1p-12),
+           Real(int(rng.uniform() * 65536)) * Real(0x1p-12));
+    queries.push_back(q);
+    int axis = i % 3;
+    Vec3 p = q;
+    p[axis] += (i / 3) % 2 ? r : -r;
+    c.hps.push_back(HitPoint{p, Vec3(0, 1, 0), Rgb(), 0, i});
+    c.m.push_back(1.0 + double(i % 7));
+  }
+  MaxImportanceGrid grid;
+  grid.build(c.hps, c.m, r);
+  for (size_t i = 0; i < queries.size(); ++i) {
+    double expected = brute_force(c.hps, c.m, r, queries[i], Vec3(0, 1, 0), 0.0);
+    ASSERT_GE(expected, c.m[i]);  // its own point at exactly r counts
+    ASSERT_EQ(grid.max_facing_within(queries[i], Vec3(0, 1, 0), 0.0), expected) << "query " << i;
+  }
+}
+
+// A lattice of spacing r / 2 with queries on the lattice and between: many
+// points at exactly r, on the boundaries of the grid's cells, and m ties.
+TEST(MaxImportanceGrid, EqualsBruteForceOnLattices) {
+  for (Real r : {Real(0.125), Real(0.5), Real(0.1)}) {
+    Cloud c;
+    int pixel = 0;
+    for (int i = -6; i <= 6; ++i)
+      for (int j = -6; j <= 6; ++j)
+        for (int k = -2; k <= 2; ++k) {
+          Vec3 n = (i + j + k) % 2 == 0 ? Vec3(0, 1, 0) : Vec3(0, 0, -1);
+          c.hps.push_back(HitPoint{Vec3(Real(i) * r / 2, Real(j) * r / 2, Real(k) * r / 2), n, Rgb(), 0, pixel});
+          c.m.push_back(double((i * 7 + j * 3 + k) & 3));
+          ++pixel;
+        }
+    MaxImportanceGrid grid;
+    grid.build(c.hps, c.m, r);
+    int raised = 0;
+    for (int i = -14; i <= 14; ++i)
+      for (int j = -14; j <= 14; ++j)
+        for (int k = -5; k <= 5; ++k) {
+          Vec3 q(Real(i) * r / 4, Real(j) * r / 4, Real(k) * r / 4);
+          for (const Vec3& w : {Vec3(0, 1, 0), Vec3(0, 0, 1), Vec3(Real(0.6), 0, Real(-0.8))}) {
+            double expected = brute_force(c.hps, c.m, r, q, w, 0.0);
+            ASSERT_EQ(grid.max_facing_within(q, w, 0.0), expected) << "r " << r << " q " << i << " " << j << " " << k;
+            raised += expected > 0;
+          }
+        }
+    EXPECT_GT(raised, 1000);
+  }
+}
+
+// r = 0 and tiny r (r * r underflows to 0 in float, where in_ball still
+// holds for points a few 2^-75 apart), points near the origin where such
+// differences are representable; and r far larger than the cloud.
+TEST(MaxImportanceGrid, EqualsBruteForceForZeroTinyAndHugeRadii) {
+  Cloud c;
+  const Real tiny = Real(1e-30);
+  for (int j = 0; j < 64; ++j) {
+    Real x = Real(j % 8) * Real(1e-23), y = Real(j / 8) * Real(3e-24);
+    c.hps.push_back(HitPoint{Vec3(x, y, 0), Vec3(0, 0, 1), Rgb(), 0, j});
+    c.m.push_back(double(j % 5));
+  }
+  for (Real r : {Real(0), tiny, Real(1e-23), Real(1e3)}) {
+    MaxImportanceGrid grid;
+    grid.build(c.hps, c.m, r);
+    int raised = 0;
+    for (const HitPoint& hp : c.hps)
+      for (const Vec3& d : {Vec3(0, 0, 0), Vec3(Real(1e-24), 0, 0), Vec3(0, Real(-2e-23), 0), Vec3(Real(1e-40), 0, 0)}) {
+        Vec3 q = hp.p + d;
+        double expected = brute_force(c.hps, c.m, r, q, Vec3(0, 0, 1), 0.0);
+        EXPECT_EQ(grid.max_facing_within(q, Vec3(0, 0, 1), 0.0), expected) << "r " << r;
+        raised += expected > 0;
+      }
+    EXPECT_GT(raised, 0) << "r " << r;
+  }
+  // A query far away from every point, whatever r, finds nothing.
+  MaxImportanceGrid grid;
+  grid.build(c.hps, c.m, Real(1));
+  EXPECT_EQ(grid.max_facing_within(Vec3(0, 0, Real(1e30)), Vec3(0, 0, 1), 0.0), 0.0);
+  EXPECT_EQ(grid.max_facing_within(Vec3(Real(-1e30), 0, 0), Vec3(0, 0, 1), 0.0), 0.0);
+}
+
+TEST(MaxImportanceGrid, RefusesBadInput) {
+  std::vector<HitPoint> hps = {HitPoint{Vec3(0, 0, 0), Vec3(0, 1, 0), Rgb(), 0, 0}};
+  MaxImportanceGrid grid;
+  EXPECT_THROW(grid.build(hps, {1.0}, Real(-1)), std::invalid_argument);
+  EXPECT_THROW(grid.build(hps, {1.0}, std::numeric_limits<Real>::quiet_NaN()), std::invalid_argument);
+  EXPECT_THROW(grid.build(hps, {1.0}, std::numeric_limits<Real>::infinity()), std::invalid_argument);
+  EXPECT_THROW(grid.build(hps, {}, Real(1)), std::invalid_argument);  // pixel outside the map
+  EXPECT_THROW(grid.build(hps, {-0.5}, Real(1)), std::invalid_argument);
+  EXPECT_THROW(grid.build(hps, {std::nan("")}, Real(1)), std::invalid_argument);
+  hps[0].p.x = std::numeric_limits<Real>::infinity();
+  EXPECT_THROW(grid.build(hps, {1.0}, Real(1)), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace ps
