@@ -17,6 +17,9 @@ namespace {
 constexpr uint64_t kChainStreamTag = 0x636861696eULL;  // "chain"
 constexpr uint64_t kRaptShareStride = 16;
 
+// Moves that replaced the chain's state: while it stays, the state does.
+uint64_t accepted_moves(const ChainCounters& c) { return c.exchanges_accepted + c.mutations_accepted; }
+
 NormalizationEstimate make_normalization(const MetropolisSettings& s) {
   return s.normalization == NormalizationMode::frozen ? NormalizationEstimate::frozen_after(s.normalization_iterations)
                                                       : NormalizationEstimate::running();
@@ -102,14 +105,26 @@ ChainPassRecord MetropolisShooter::run_pass(int64_t iteration, int64_t steps, co
     if (method_ == PhotonShooting::ours) normalization_.add_uniform_path(y.F);  // Eq. (11)
   };
   const ChainCounters before = chain_.counters();
+  // The current state's pairs against this pass's hit points: a state
+  // recorded again (a refused proposal or exchange) adds them again, the
+  // same sums as gathering it anew (photon_gather.h).
+  bool state_recorded = false;
   int64_t k = 0;
   for (; k < steps && !deadline.stops_before(k); ++k) {
+    const uint64_t moves = accepted_moves(chain_.counters());
     chain_.step(rng_, trace_and_evaluate, on_uniform);
     const ChainPath& x = chain_.current();
+    if (accepted_moves(chain_.counters()) != moves) state_recorded = false;
     if (!(x.F > 0)) continue;  // re-evaluated to F = 0: it adds nothing (r_vis >= every radius)
-    double inv_F = chain_path_weight(x.F, method_ == PhotonShooting::rapt);  // Eq. (5)
-    size_t counted = record_photon_path(x.path, inv_F, hit_points, tree, ctx_.scene, sums);
-    record_.recorded_visible += counted > 0;
+    if (!state_recorded) {
+      double inv_F = chain_path_weight(x.F, method_ == PhotonShooting::rapt);  // Eq. (5)
+      state_contributions_.clear();
+      record_photon_path(x.path, inv_F, hit_points, tree, ctx_.scene, sums, &state_contributions_);
+      state_recorded = true;
+    } else {
+      add_contributions(state_contributions_, sums);
+    }
+    record_.recorded_visible += !state_contributions_.empty();
   }
   if (method_ == PhotonShooting::ours) normalization_.end_iteration();
 

@@ -130,6 +130,7 @@ class MetropolisShooter {
   uint64_t candidates_seen_ = 0;
   std::vector<double> m_of_pixel_;
   MaxImportanceGrid grid_;  // this pass's hit points with their m (ours)
+  std::vector<PhotonContribution> state_contributions_;  // what recording the current state adds
   ChainPassRecord record_;
 };
 

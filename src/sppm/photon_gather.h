@@ -28,10 +28,26 @@ struct PhotonSums {
   }
 };
 
+// One (deposit, hit point) pair a recorded path counted: the hit point, whose
+// M_i grew by one, and what its phi_i received.
+struct PhotonContribution {
+  uint32_t hit_point;
+  Rgb phi;
+};
+
 // Adds path's deposits with weight inv_F = 1/F(P). Returns how many
 // (deposit, hit point) pairs were counted: > 0 means the path reached a
 // hit point within its current radius ("visible", Table 1's UPS column).
+// With `contributions`, the pairs are also appended to it, in the order
+// they were added.
 size_t record_photon_path(const PhotonPath& path, double inv_F, const std::vector<HitPoint>& hit_points,
-                          const HitPointKdTree& tree, const Scene& scene, PhotonSums* sums);
+                          const HitPointKdTree& tree, const Scene& scene, PhotonSums* sums,
+                          std::vector<PhotonContribution>* contributions = nullptr);
+
+// Adds the pairs again, in their order: the very sums, bit for bit, that
+// recording the same path with the same weight against the same hit points
+// would add (a Markov chain's state recorded once more after a refused
+// proposal, sppm/metropolis_shooter.h).
+void add_contributions(const std::vector<PhotonContribution>& contributions, PhotonSums* sums);
 
 }  // namespace ps
