@@ -158,6 +158,34 @@ TEST(Mutation, DocumentedDrawOrder) {
   EXPECT_EQ(rng.next_u32(), replay.next_u32());  // exactly 3 draws per coordinate
 }
 
+// The chain's mutation of a prefix: the prefix as above, every number after
+// it one fresh rng.uniform(), whatever it was before.
+TEST(Mutation, PrefixMutatedAndTheRestDrawnFresh) {
+  Rng rng(43), replay(43);
+  const Real u[5] = {0.1f, 0.5f, 0.9f, 0.25f, 0.75f};
+  Real out[5];
+  const double d = 0.3;
+  mutate_prefix_and_resample_rest(rng, d, u, out, 2, 5);
+  for (int j = 0; j < 2; ++j) {
+    bool positive = replay.uniform() < Real(0.5);
+    double xi = replay.uniform_double();
+    EXPECT_EQ(out[j], mutate_coordinate(u[j], positive, mutation_offset(xi, d)));
+  }
+  for (int j = 2; j < 5; ++j) EXPECT_EQ(out[j], replay.uniform());
+  EXPECT_EQ(rng.next_u32(), replay.next_u32());  // 3 draws per prefix number, 1 after
+  // The whole vector as prefix is mutate_primary_sample; an empty prefix a fresh uniform vector.
+  Rng a(44), b(44);
+  Real all_a[5], all_b[5];
+  mutate_prefix_and_resample_rest(a, d, u, all_a, 5, 5);
+  mutate_primary_sample(b, d, u, all_b, 5);
+  for (int j = 0; j < 5; ++j) EXPECT_EQ(all_a[j], all_b[j]);
+  Rng c(45), fresh(45);
+  mutate_prefix_and_resample_rest(c, d, u, out, 0, 5);
+  for (int j = 0; j < 5; ++j) EXPECT_EQ(out[j], fresh.uniform());
+  EXPECT_THROW(mutate_prefix_and_resample_rest(rng, d, u, out, 6, 5), std::invalid_argument);
+  EXPECT_THROW(mutate_prefix_and_resample_rest(rng, 0.0, u, out, 2, 5), std::invalid_argument);
+}
+
 TEST(Mutation, InPlaceEqualsOutOfPlace) {
   Rng a(5), b(5);
   std::vector<Real> u = {0.3f, 0.0f, 0.999f, 0.5f}, out(4), in_place = u;

@@ -44,6 +44,7 @@ double chi_square_999(int dof) {
 struct ToyPath {
   std::vector<Real> u;
   double F = 0;
+  size_t used = 0;  // the chain starts it at D; the variable-prefix target below sets it
   uint64_t id = 0;  // caller data travelling with the path
 };
 
@@ -360,6 +361,96 @@ TEST(ReplicaExchangeChain, PaperExchangeMatchesItsDerivedStationaryLaw) {
     std::printf("[paper exchange] %s: mass of [0.6,1) %.4f (derived law %.4f, uniform on V %.2f,"
                 " target %.2f)\n",
                 c.name, upper / all, upper_pi, c.upper_uniform, c.upper_target);
+  }
+}
+
+// A target that reads a prefix of u of varying length, as a photon path
+// does (D = 3): u[0] < 0.5 is a "short path" that reads u[0] only, with
+// F = 1 + 3 u[0] on [0.4, 0.5); otherwise a "long path" that reads u[0]
+// and u[1], with F = 4 (1 + 3 u[1]) for u[0] in [0.5, 0.6) and u[1] in
+// [0, 0.3). u[2] is never read. 13 % of uniform paths are visible, so the
+// mutation runs in most steps, and it must draw every number after the
+// state's prefix fresh: a short state's u[1] is not part of it, and a long
+// proposal made from it reads a new u[1]. Leaving u[1] as it was instead
+// (a stale number, conditioned on the refused proposals that read it) is
+// not F-invariant (measured with that variant: chi-square 250 against the
+// 0.999 quantile 24.3, TV distance 0.035 against 0.004).
+double short_or_long(ToyPath& p) {
+  double x = p.u[0], y = p.u[1];
+  p.used = x < 0.5 ? 1 : 2;
+  if (x < 0.5) return x >= 0.4 ? ramp(x) : 0;
+  return x < 0.6 && y < 0.3 ? 4 * ramp(y) : 0;
+}
+
+// Cells: short states by u[0] in 2 bins of [0.4, 0.5), long states by u[1]
+// in 6 bins of [0, 0.3), each with its exact mass (int (1 + 3x) dx =
+// (b - a) + 1.5 (b^2 - a^2); a long cell spans u[0] in [0.5, 0.6), width 0.1).
+TEST(ReplicaExchangeChain, MutationDrawsTheNumbersAfterThePrefixFresh) {
+  auto ramp_integral = [](double a, double b) { return (b - a) + 1.5 * (b * b - a * a); };
+  std::vector<double> mass;
+  for (int i = 0; i < 2; ++i) mass.push_back(ramp_integral(0.4 + 0.05 * i, 0.45 + 0.05 * i));
+  for (int k = 0; k < 6; ++k) mass.push_back(0.1 * 4 * ramp_integral(0.05 * k, 0.05 * (k + 1)));
+  std::vector<double> counts(mass.size() + 1, 0);  // the last cell: states with F = 0
+  ReplicaExchangeChain<ToyPath> chain(3, ExchangeRule::mh);
+  Rng rng(601);
+  size_t short_prefixes = 0, long_prefixes = 0;
+  auto eval = [&](ToyPath& p) {
+    p.F = short_or_long(p);
+    (p.used == 1 ? short_prefixes : long_prefixes) += 1;
+  };
+  auto ignore = [](const ToyPath&) {};
+  ASSERT_TRUE(chain.initialize(rng, eval, 1000));
+  for (int i = 0; i < kBurnIn; ++i) chain.step(rng, eval, ignore);
+  for (int s = 0; s < kSamples; ++s) {
+    for (int t = 0; t < kThin; ++t) chain.step(rng, eval, ignore);
+    const ToyPath& x = chain.current();
+    double u0 = x.u[0], u1 = x.u[1];
+    size_t cell = mass.size();
+    if (u0 >= 0.4 && u0 < 0.5) cell = std::min<size_t>(1, size_t((u0 - 0.4) / 0.05));
+    if (u0 >= 0.5 && u0 < 0.6 && u1 < 0.3) cell = 2 + std::min<size_t>(5, size_t(u1 / 0.05));
+    counts[cell] += 1;
+  }
+  mass.push_back(0);
+  ChiSquare x = chi_square(counts, mass);
+  std::printf("[chi-square] variable prefix (short or long path), mh: chi2 %.1f dof %d (0.999 quantile %.1f),"
+              " TV %.4f; mutations %llu of %llu steps\n",
+              x.value, x.dof, chi_square_999(x.dof), x.total_variation,
+              (unsigned long long)chain.counters().mutations, (unsigned long long)chain.counters().steps);
+  EXPECT_EQ(x.dof, 7);
+  EXPECT_LT(x.value, chi_square_999(x.dof));
+  EXPECT_EQ(x.in_empty_bins, 0);
+  EXPECT_GT(chain.counters().mutations, chain.counters().steps / 2);
+  EXPECT_GT(short_prefixes, 1000u);
+  EXPECT_GT(long_prefixes, 1000u);
+}
+
+// The mutation reads the state's used: 3 draws for each number of the
+// prefix, 1 for each after it (replica_exchange_chain.h, draw order).
+TEST(ReplicaExchangeChain, MutationDrawsFollowTheStatesPrefix) {
+  ReplicaExchangeChain<ToyPath> chain(6, ExchangeRule::mh);
+  Rng rng(8);
+  auto eval = [](ToyPath& p) {
+    p.used = 2;
+    p.F = p.u[0] < 0.5 ? 1.0 : 0.0;
+  };
+  ASSERT_TRUE(chain.initialize(rng, eval, 100));
+  for (int step = 0; step < 50; ++step) {
+    Rng before = rng;
+    ToyPath state = chain.current();
+    const double d = chain.mutation_size();
+    chain.step(rng, eval, [](const ToyPath&) {});
+    Rng replay = before;
+    Real y[6];
+    for (Real& v : y) v = replay.uniform();
+    if (y[0] < 0.5) {  // an exchange: one draw for its acceptance
+      replay.uniform_double();
+    } else {
+      Real proposal[6];
+      mutate_prefix_and_resample_rest(replay, d, state.u.data(), proposal, 2, 6);
+      replay.uniform_double();
+    }
+    ASSERT_EQ(rng.next_u32(), replay.next_u32()) << "step " << step;
+    rng = replay;
   }
 }
 

@@ -40,4 +40,12 @@ void mutate_primary_sample(Rng& rng, double d, const Real* u, Real* u_out, size_
   }
 }
 
+void mutate_prefix_and_resample_rest(Rng& rng, double d, const Real* u, Real* u_out, size_t used, size_t n) {
+  if (used > n)
+    throw std::invalid_argument("mutation: prefix of " + std::to_string(used) + " coordinates out of " +
+                                std::to_string(n));
+  mutate_primary_sample(rng, d, u, u_out, used);
+  for (size_t j = used; j < n; ++j) u_out[j] = rng.uniform();
+}
+
 }  // namespace ps

@@ -34,4 +34,12 @@ Real mutate_coordinate(Real u, bool positive, double offset);
 // so a mutation consumes exactly 3 n 32-bit numbers.
 void mutate_primary_sample(Rng& rng, double d, const Real* u, Real* u_out, size_t n);
 
+// The chain's mutation when F reads only a prefix of u (metropolis/
+// replica_exchange_chain.h, notes/metropolis.md, "Coordinates no path
+// reads"): u[0..used-1] mutated as above, u_out[used..n-1] drawn fresh,
+// u_out[j] = rng.uniform(). Draws: those of mutate_primary_sample(rng, d,
+// u, u_out, used), then one 32-bit draw per j = used, ..., n-1, so
+// 3 used + (n - used) in all. used <= n (else std::invalid_argument).
+void mutate_prefix_and_resample_rest(Rng& rng, double d, const Real* u, Real* u_out, size_t used, size_t n);
+
 }  // namespace ps

@@ -8,6 +8,7 @@
 // Path is the caller's type with at least
 //   std::vector<Real> u;   // the D primary sample numbers
 //   double F;              // F >= 0, the UNNORMALIZED target (M * U, or RAPT's 0/1 V)
+//   size_t used;           // how many leading numbers u[0..used-1] F reads
 // plus any data the evaluation caches (e.g. the photon deposits), which
 // travels with the path when states are swapped. The chain owns three Paths
 // (current, uniform candidate, mutation proposal) and only swaps them, so a
@@ -15,6 +16,15 @@
 //
 // eval(Path& p) computes p.F (and the caller's data) from p.u; it must not
 // resize p.u, and F must be finite and >= 0 (else std::invalid_argument).
+// eval may set p.used <= D (else std::invalid_argument); the chain's paths
+// start with used = D, which is always right. A smaller used must be a
+// prefix that decides itself: F depends on u[0..used-1] only, and changing
+// any of u[used..D-1] changes neither F nor used (a photon path reads its
+// numbers in order and stops; photon_path.h). Then under the target the
+// numbers after the prefix are independent and uniform, and the mutation
+// draws them fresh instead of moving them (notes/metropolis.md,
+// "Coordinates no path reads", for why this keeps F and leaving them
+// unmoved would not).
 //
 // One step (Section 4.4's loop body):
 //   y := uniform path; eval(y); on_uniform(y)
@@ -47,10 +57,13 @@
 //                 y visible:   mh: one rng.uniform_double() (the acceptance
 //                              test eps < a, drawn even when a = 1);
 //                              paper: none;
-//                 y invisible: the mutation's 3 D 32-bit draws (mutation.h:
-//                              per coordinate a sign uniform() then xi
-//                              uniform_double()), then one uniform_double()
-//                              for eps < a.
+//                 y invisible: the mutation's 3 used + (D - used) 32-bit
+//                              draws, used the current state's (mutation.h,
+//                              mutate_prefix_and_resample_rest: per
+//                              coordinate of the prefix a sign uniform()
+//                              then xi uniform_double(), then one uniform()
+//                              per coordinate after it), then one
+//                              uniform_double() for eps < a.
 //   initialize(): per candidate D x rng.uniform(); with resample_count > 1,
 //                 one more uniform_double() after each candidate with F > 0.
 #pragma once
@@ -105,6 +118,7 @@ class ReplicaExchangeChain {
     uniform_.u.assign(dimension, Real(0));
     proposal_.u.assign(dimension, Real(0));
     current_.F = uniform_.F = proposal_.F = 0;
+    current_.used = uniform_.used = proposal_.used = dimension;
     counters_.d = adaptation_.d();
   }
 
@@ -177,8 +191,10 @@ class ReplicaExchangeChain {
     }
     // y is invisible: adaptive Metropolis on the current state.
     ++counters_.mutations;
-    mutate_primary_sample(rng, adaptation_.d(), current_.u.data(), proposal_.u.data(),
-                          dimension_);
+    // The numbers after the state's prefix are fresh uniform ones: under the
+    // target they are independent of everything (notes/metropolis.md).
+    mutate_prefix_and_resample_rest(rng, adaptation_.d(), current_.u.data(), proposal_.u.data(),
+                                    current_.used, dimension_);
     evaluate(eval, proposal_);
     bool accepted =
         rng.uniform_double() < acceptance_probability(current_.F, proposal_.F);  // Eq. (12)
@@ -228,6 +244,9 @@ class ReplicaExchangeChain {
     eval(p);
     if (p.u.size() != dimension_)
       throw std::invalid_argument("replica exchange chain: eval resized the path's u");
+    if (p.used > dimension_)
+      throw std::invalid_argument("replica exchange chain: eval gave used = " + std::to_string(p.used) +
+                                  " > D = " + std::to_string(dimension_));
     if (!(p.F >= 0) || !std::isfinite(p.F))
       throw std::invalid_argument("replica exchange chain: eval gave F = " +
                                   std::to_string(p.F) + ", must be finite and >= 0");

@@ -82,6 +82,7 @@ ChainPassRecord MetropolisShooter::run_pass(int64_t iteration, int64_t steps, co
   PassView view{hit_points, tree, r_vis, grid_};
   auto trace_and_evaluate = [&](ChainPath& p) {
     trace_photon_path(ctx_, p.u.data(), max_depth_, &p.path);
+    p.used = size_t(photon_path_numbers_read(p.path, max_depth_));
     evaluate(p, view);
     count_candidate(p, view);
   };

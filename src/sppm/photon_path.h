@@ -22,6 +22,7 @@
 // the photon as an eye path instead, without it.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -46,6 +47,16 @@ struct PhotonPath {
 };
 
 inline int photon_path_dimension(int max_depth) { return 5 + 4 * max_depth; }
+
+// How many leading numbers of u the trace of `path` may have read: the
+// emission's five, then the four of each bounce that scattered, i.e. of
+// every traced segment but one that max_depth ended. It depends on u only
+// through those numbers, so changing u beyond them changes neither the path
+// nor this count (the Markov chain's prefix, metropolis/replica_exchange_chain.h).
+inline int photon_path_numbers_read(const PhotonPath& path, int max_depth) {
+  if (max_depth < 1) return 0;
+  return 5 + 4 * std::min(path.segments, max_depth - 1);
+}
 
 // Traces the path of u (photon_path_dimension(max_depth) numbers) into
 // *path (cleared first). max_depth bounds the surface hits.
