@@ -244,6 +244,9 @@ TEST(MaxImportanceGrid, RefusesBadInput) {
   EXPECT_THROW(grid.build(hps, {}, Real(1)), std::invalid_argument);  // pixel outside the map
   EXPECT_THROW(grid.build(hps, {-0.5}, Real(1)), std::invalid_argument);
   EXPECT_THROW(grid.build(hps, {std::nan("")}, Real(1)), std::invalid_argument);
+  hps[0].n.y = std::numeric_limits<Real>::quiet_NaN();
+  EXPECT_THROW(grid.build(hps, {1.0}, Real(1)), std::invalid_argument);
+  hps[0].n.y = 1;
   hps[0].p.x = std::numeric_limits<Real>::infinity();
   EXPECT_THROW(grid.build(hps, {1.0}, Real(1)), std::invalid_argument);
 }

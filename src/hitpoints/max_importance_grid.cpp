@@ -47,7 +47,8 @@ void MaxImportanceGrid::build(const std::vector<HitPoint>& hit_points, const std
   lo_ = hi_ = Vec3();
   for (size_t j = 0; j < hit_points.size(); ++j) {
     const HitPoint& hp = hit_points[j];
-    if (!is_finite(hp.p)) throw std::invalid_argument("max importance grid: a hit point's position is not finite");
+    if (!is_finite(hp.p) || !is_finite(hp.n))
+      throw std::invalid_argument("max importance grid: a hit point's position or normal is not finite");
     if (hp.pixel < 0 || size_t(hp.pixel) >= m_of_pixel.size())
       throw std::invalid_argument("max importance grid: a hit point's pixel lies outside the map");
     double m = m_of_pixel[size_t(hp.pixel)];
@@ -71,16 +72,36 @@ void MaxImportanceGrid::build(const std::vector<HitPoint>& hit_points, const std
   }
   for (uint32_t b = 0; b < buckets; ++b) bucket_start_[b + 1] += bucket_start_[b];
   // Counting sort by bucket (in hit point order), then each bucket by
-  // descending m: std::sort of one input gives one layout.
+  // normal and descending m (std::sort of one input gives one layout), cut
+  // into groups of one normal.
   points_.resize(hit_points.size());
   next_.assign(bucket_start_.begin(), bucket_start_.end() - 1);
   for (size_t j = 0; j < hit_points.size(); ++j) {
     const HitPoint& hp = hit_points[j];
     points_[next_[point_bucket_[j]]++] = Point{hp.p, hp.n, m_of_pixel[size_t(hp.pixel)]};
   }
-  for (uint32_t b = 0; b < buckets; ++b)
-    std::sort(points_.begin() + bucket_start_[b], points_.begin() + bucket_start_[b + 1],
-              [](const Point& a, const Point& c) { return a.m > c.m; });
+  groups_.clear();
+  group_start_.assign(size_t(buckets) + 1, 0);
+  for (uint32_t b = 0; b < buckets; ++b) {
+    const uint32_t first = bucket_start_[b], last = bucket_start_[b + 1];
+    std::sort(points_.begin() + first, points_.begin() + last, [](const Point& a, const Point& c) {
+      if (a.n.x != c.n.x) return a.n.x < c.n.x;
+      if (a.n.y != c.n.y) return a.n.y < c.n.y;
+      if (a.n.z != c.n.z) return a.n.z < c.n.z;
+      return a.m > c.m;
+    });
+    for (uint32_t k = first; k < last; ++k) {
+      const Point& pt = points_[k];
+      if (k == first || !(pt.n == groups_.back().n)) {
+        groups_.push_back(Group{pt.n, pt.p, pt.p, pt.m, k, k});
+      }
+      Group& g = groups_.back();
+      g.lo = min(g.lo, pt.p);
+      g.hi = max(g.hi, pt.p);
+      g.end = k + 1;
+    }
+    group_start_[b + 1] = uint32_t(groups_.size());
+  }
 }
 
 double MaxImportanceGrid::max_facing_within(const Vec3& q, const Vec3& w, double best) const {
@@ -98,13 +119,20 @@ double MaxImportanceGrid::max_facing_within(const Vec3& q, const Vec3& w, double
   }
   for (int corner = 0; corner < 8; ++corner) {
     const uint32_t b = bucket_of(near[0][corner & 1], near[1][(corner >> 1) & 1], near[2][corner >> 2]);
-    for (uint32_t k = bucket_start_[b], end = bucket_start_[b + 1]; k < end; ++k) {
-      const Point& pt = points_[k];
-      if (pt.m <= best) break;  // descending: nothing later in the bucket beats best
-      if (in_ball(q, pt.p, r_) && dot(w, pt.n) > 0) {
-        best = pt.m;  // the bucket's largest qualifying m
-        if (best >= max_m_) return best;
-        break;
+    for (uint32_t gi = group_start_[b], gend = group_start_[b + 1]; gi < gend; ++gi) {
+      const Group& g = groups_[gi];
+      // One normal: the group's points face w together or not at all. The
+      // nearest point of its bounds passes in_ball if any of its points
+      // does (the kd-tree's pruning argument, hit_point_kdtree.h).
+      if (g.max_m <= best || !(dot(w, g.n) > 0) || !in_ball(q, min(max(q, g.lo), g.hi), r_)) continue;
+      for (uint32_t k = g.begin; k < g.end; ++k) {
+        const Point& pt = points_[k];
+        if (pt.m <= best) break;  // descending: nothing later in the group beats best
+        if (in_ball(q, pt.p, r_)) {
+          best = pt.m;  // the group's largest qualifying m
+          if (best >= max_m_) return best;
+          break;
+        }
       }
     }
   }

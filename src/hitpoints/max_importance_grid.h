@@ -7,14 +7,19 @@
 //
 // A hash grid of cells of side h >= 2 r: the points within r of q lie in
 // the 2 x 2 x 2 cells made of q's cell and, per axis, its neighbour on the
-// side of q's nearer face. Each bucket holds its points in descending m, so
-// a bucket's scan stops at its first point that is within r and faces w
-// (no later one is larger) or at the first m <= the best so far (none can
-// beat it). The containment test is in_ball() of the kd-tree and the facing
-// test dot(w, n_j) > 0 of the deposit rule, so the set of qualifying points
-// is exactly the brute force's; only points that cannot raise the maximum
-// are skipped, and the maximum of a set does not depend on the order it is
-// taken in.
+// side of q's nearer face. Each bucket holds its points in groups of one
+// normal (bit for bit: a room's walls give a few per cell), each group with
+// the bounds of its positions and its points in descending m. A group is
+// skipped when its normal does not face w (the facing test dot(w, n) > 0
+// is then false for every one of its points), when its largest m cannot
+// beat the best so far, or when the nearest point of its bounds fails
+// in_ball() (then every point of it does: float rounding is monotone, the
+// kd-tree's pruning argument). A group's scan stops at its first point
+// within r (no later one is larger) or at the first m <= the best so far.
+// The containment test is in_ball() of the kd-tree and the facing test the
+// deposit rule's, so the set of qualifying points is exactly the brute
+// force's; only points that cannot raise the maximum are skipped, and the
+// maximum of a set does not depend on the order it is taken in.
 //
 // Why 8 cells suffice: in_ball(q, p, r) true implies |q_a - p_a| <= r
 // (1 + 2^-22) per axis, even in float (fl(dx^2) <= fl(|q - p|^2) <= fl(r^2),
@@ -45,7 +50,7 @@ class MaxImportanceGrid {
   // Builds over hit_points[j] with value m_of_pixel[hit_points[j].pixel]
   // and the query radius r, replacing the old grid (its memory is reused).
   // std::invalid_argument: r not finite and >= 0, a pixel outside
-  // m_of_pixel, a value not finite and >= 0, a position not finite.
+  // m_of_pixel, a value not finite and >= 0, a position or normal not finite.
   void build(const std::vector<HitPoint>& hit_points, const std::vector<double>& m_of_pixel, Real r);
 
   // max(best, the largest m_j over hit points j with in_ball(q, p_j, r)
@@ -60,6 +65,11 @@ class MaxImportanceGrid {
   struct Point {
     Vec3 p, n;
     double m;
+  };
+  struct Group {  // a bucket's points of one normal, in descending m
+    Vec3 n, lo, hi;  // the normal, the bounds of the positions
+    double max_m;    // the first point's m
+    uint32_t begin, end;  // into points_
   };
 
   // The bucket of cell (ix, iy, iz).
@@ -76,7 +86,9 @@ class MaxImportanceGrid {
   double max_m_ = 0;           // the largest m of all: nothing beats it
   uint32_t bucket_mask_ = 0;   // buckets - 1, a power of two minus one
   std::vector<uint32_t> bucket_start_;  // buckets + 1 offsets into points_
-  std::vector<Point> points_;           // by bucket, each in descending m
+  std::vector<Point> points_;           // by bucket, then by group
+  std::vector<uint32_t> group_start_;   // buckets + 1 offsets into groups_
+  std::vector<Group> groups_;
   std::vector<uint32_t> point_bucket_, next_;  // build scratch: each hit point's bucket, fill positions
 };
 
