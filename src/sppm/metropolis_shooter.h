@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "hitpoints/max_importance_grid.h"
 #include "metropolis/normalization.h"
 #include "metropolis/replica_exchange_chain.h"
 #include "render/render_context.h"
@@ -111,6 +112,7 @@ class MetropolisShooter {
   struct ChainPath {
     std::vector<Real> u;
     double F = 0;
+    size_t used = 0;  // the leading numbers of u its trace read (photon_path.h)
     PhotonPath path;
   };
   struct PassView;  // the hit points and tree a pass evaluates against
@@ -128,6 +130,8 @@ class MetropolisShooter {
   uint64_t uniform_paths_ = 0, uniform_visible_ = 0;  // RAPT's running ratio
   uint64_t candidates_seen_ = 0;
   std::vector<double> m_of_pixel_;
+  MaxImportanceGrid grid_;  // this pass's hit points with their m (ours)
+  std::vector<PhotonContribution> state_contributions_;  // what recording the current state adds
   ChainPassRecord record_;
 };
 
