@@ -7,34 +7,18 @@
 #include <string>
 #include <vector>
 
+#include "binary_files.h"
 #include "io/rays_hits.h"
 #include "util/error.h"
 
 namespace ps {
 namespace {
 
-std::string temp_path(const std::string& name) { return testing::TempDir() + "photonshoot_rays_hits_" + name; }
+using testing::file_bytes;
+using testing::input_error;
+using testing::write_bytes;
 
-std::vector<unsigned char> file_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::vector<unsigned char>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-void write_bytes(const std::string& path, const std::vector<unsigned char>& bytes) {
-  std::ofstream out(path, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-}
-
-// The InputError message of f(), or "" when it does not throw one.
-template <class F>
-std::string input_error(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string temp_path(const std::string& name) { return ::testing::TempDir() + "photonshoot_rays_hits_" + name; }
 
 Ray make_ray(const Vec3& o, const Vec3& d, Real tmin, Real tmax) {
   Ray r;

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "binary_files.h"
 #include "cli_runner.h"
 #include "geometry/bvh.h"
 #include "io/photon_paths.h"
@@ -29,29 +30,12 @@ namespace ps {
 namespace {
 
 using testing::count_lines;
+using testing::file_bytes;
+using testing::input_error;
 using testing::run_cli;
 using testing::scratch_dir;
 using testing::source_path;
-
-std::vector<unsigned char> file_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::vector<unsigned char>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-void write_bytes(const std::string& path, const std::vector<unsigned char>& bytes) {
-  std::ofstream out(path, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-}
-
-template <class F>
-std::string input_error(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::write_bytes;
 
 // Little-endian bytes written by hand, independent of io/photon_paths.cpp.
 void put(std::vector<unsigned char>* b, uint64_t v, int bytes) {

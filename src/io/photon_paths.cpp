@@ -2,57 +2,16 @@
 
 #include <cmath>
 #include <cstring>
-#include <limits>
 #include <sstream>
 
+#include "io/little_endian.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
 #include "util/input_file.h"
 
 namespace ps {
 
-// IEEE-754 binary32 and binary64, assembled in little-endian order by hand
-// (as io/rays_hits.cpp), so the host's byte order does not matter.
-static_assert(std::numeric_limits<float>::is_iec559 && sizeof(float) == 4, "float must be IEEE binary32");
-static_assert(std::numeric_limits<double>::is_iec559 && sizeof(double) == 8, "double must be IEEE binary64");
-
 namespace {
-
-uint64_t load_le(const unsigned char* b, int bytes) {
-  uint64_t v = 0;
-  for (int i = bytes - 1; i >= 0; --i) v = (v << 8) | uint64_t(b[i]);
-  return v;
-}
-
-void store_le(uint64_t v, int bytes, unsigned char* b) {
-  for (int i = 0; i < bytes; ++i) b[i] = (unsigned char)((v >> (8 * i)) & 0xffu);
-}
-
-float load_f32(const unsigned char* b) {
-  const uint32_t u = uint32_t(load_le(b, 4));
-  float f;
-  std::memcpy(&f, &u, sizeof f);
-  return f;
-}
-
-double load_f64(const unsigned char* b) {
-  const uint64_t u = load_le(b, 8);
-  double d;
-  std::memcpy(&d, &u, sizeof d);
-  return d;
-}
-
-void store_f32(float f, unsigned char* b) {
-  uint32_t u;
-  std::memcpy(&u, &f, sizeof u);
-  store_le(u, 4, b);
-}
-
-void store_f64(double d, unsigned char* b) {
-  uint64_t u;
-  std::memcpy(&u, &d, sizeof u);
-  store_le(u, 8, b);
-}
 
 // Whole or not at all (util/atomic_file.h).
 void write_file(const std::string& path, const std::vector<unsigned char>& bytes) {

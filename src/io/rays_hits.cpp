@@ -1,51 +1,22 @@
 #include "io/rays_hits.h"
 
 #include <cmath>
-#include <cstring>
 #include <fstream>
-#include <limits>
 #include <sstream>
 
+#include "io/little_endian.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
 #include "util/input_file.h"
 
 namespace ps {
 
-// The files hold IEEE-754 binary32 values; the bytes are assembled in
-// little-endian order by hand below, so the host's byte order does not matter.
-static_assert(std::numeric_limits<float>::is_iec559 && sizeof(float) == 4, "float must be IEEE binary32");
-
 namespace {
-
-uint32_t load_u32(const unsigned char* b) {
-  return uint32_t(b[0]) | (uint32_t(b[1]) << 8) | (uint32_t(b[2]) << 16) | (uint32_t(b[3]) << 24);
-}
-
-void store_u32(uint32_t v, unsigned char* b) {
-  b[0] = (unsigned char)(v & 0xffu);
-  b[1] = (unsigned char)((v >> 8) & 0xffu);
-  b[2] = (unsigned char)((v >> 16) & 0xffu);
-  b[3] = (unsigned char)((v >> 24) & 0xffu);
-}
 
 // conventions/rays-hits.md: directions are normalized, and t is reported
 // in units of their length. Float rounding leaves a normalized direction
 // within about 1e-7 of unit length; this tolerance refuses any other.
 constexpr double kUnitTolerance = 1e-4;
-
-float load_f32(const unsigned char* b) {
-  uint32_t u = load_u32(b);
-  float f;
-  std::memcpy(&f, &u, sizeof f);
-  return f;
-}
-
-void store_f32(float f, unsigned char* b) {
-  uint32_t u;
-  std::memcpy(&u, &f, sizeof u);
-  store_u32(u, b);
-}
 
 // Whole or not at all (util/atomic_file.h).
 void write_file(const std::string& path, const std::vector<unsigned char>& bytes) {
