@@ -603,8 +603,10 @@ void print_agreement(const char* what, const Agreement& a) {
 
 // The comparison: every band and the panel's mean within 4 standard
 // errors, and that mean within 5 %. (Its standard error here is about 2 %,
-// so 1 % is not resolved by this budget; 48 runs of 8 x 50000 photons
-// against 4096 paths per pixel give 0.994 +- 0.004, notes/equations.md.)
+// so 1 % is not resolved by this budget; against 208896 paths per pixel,
+// 400 runs of 8 x 50000 photons give 1.006 +- 0.002 at this R_0, the
+// radius's bias, and 400 of 16 x 50000 at R_0 0.015 give 0.999 +- 0.002,
+// every band within 2 standard errors, notes/equations.md.)
 bool consistent(const Agreement& a) {
   return a.worst_z < 4 && std::abs(a.mean_z) < 4 && std::abs(a.mean_ratio - 1) < 0.05;
 }
