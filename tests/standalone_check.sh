@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# The repository stands alone: no tracked file outside notes/results/ may
-# name the sibling directory of shared material or an absolute path of a
-# machine (a home directory, a work directory, or the directory the
-# repository sits in right now). Run by ctest (StandaloneCheck):
+# The repository stands alone: no tracked file may name the sibling
+# directory of shared material or an absolute path of a machine (a home
+# directory, a work directory, a temporary directory, or the directory the
+# repository sits in right now); recorded runs in notes/results/ included. Run by ctest (StandaloneCheck):
 #
 #   bash tests/standalone_check.sh SOURCE_DIR
 #
@@ -12,7 +12,7 @@
 # export), there is no list of tracked files: the check says so and passes.
 #
 # The patterns are assembled from pieces so that this file does not name
-# them itself; notes/results/ is exempt (it records the runs as they were).
+# them itself.
 set -u
 
 src=${1:?usage: standalone_check.sh SOURCE_DIR}
@@ -37,6 +37,7 @@ patterns=(
   "${slash}root$slash"
   "${slash}home$slash"
   "${slash}Users$slash"
+  "${slash}tmp$slash"
 )
 parent=$(dirname "$here")
 # The directory the checkout sits in, e.g. where a clone was made; "/"
@@ -46,10 +47,10 @@ parent=$(dirname "$here")
 args=()
 for p in "${patterns[@]}"; do args+=(-e "$p"); done
 
-found=$(git grep -n -I -F "${args[@]}" -- . ':(exclude)notes/results' 2>&1)
+found=$(git grep -n -I -F "${args[@]}" -- . 2>&1)
 status=$?
 if [ $status -eq 1 ]; then
-  echo "standalone_check: ${#patterns[@]} patterns, no tracked file outside notes/results/ names a path outside the repository"
+  echo "standalone_check: ${#patterns[@]} patterns, no tracked file names a path outside the repository"
   exit 0
 fi
 if [ $status -ne 0 ]; then
