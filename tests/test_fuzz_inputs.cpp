@@ -336,7 +336,7 @@ std::string rays_case_problem(const std::string& path, const Scene& scene, const
   try {
     std::vector<Ray> rays = read_rays(path);
     for (size_t i = 0; i < rays.size(); ++i) {
-      // conventions/rays-hits.md: t is in units of a normalized direction.
+      // notes/formats.md, "Rays and hits": t is in units of a normalized direction.
       if (!(std::abs(double(length(rays[i].d)) - 1) <= 1e-4))
         return "ray " + std::to_string(i) + " was read with a direction of length " + std::to_string(length(rays[i].d));
       Hit hit;

@@ -105,6 +105,38 @@ TEST(Options, AnUnknownDashWordIsAnUnknownOption) {
   EXPECT_TRUE(contains(compare.output, "unknown option -d ")) << compare.output;
 }
 
+// A file name given empty used to switch its output off without a word
+// (`--stats=` wrote no statistics, exit 0). Each: exit 2, one line, no image.
+TEST(Options, AnEmptyFileNameIsRefused) {
+  const std::string dir = scratch_dir("options-empty");
+  for (const std::string& args : {std::string("--stats="), std::string("--stats \"\""), std::string("--dump="),
+                                  std::string("--reference \"\"")}) {
+    const std::string out = dir + "/x.exr";
+    CliResult r = run_cli(render_base(out) + " --method ups --iterations 1 --photons 10 --quiet " + args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.output;
+    EXPECT_EQ(count_lines(r.output), 1) << args << "\n" << r.output;
+    EXPECT_TRUE(contains(r.output, args.substr(0, args.find_first_of("= ")) + " needs a value")) << args << "\n" << r.output;
+    EXPECT_FALSE(std::filesystem::exists(out)) << args;
+  }
+  CliResult compare = run_cli("compare a.exr b.exr --diff=");
+  EXPECT_EQ(compare.status, 2) << compare.output;
+  EXPECT_TRUE(contains(compare.output, "--diff needs a value")) << compare.output;
+}
+
+// The header's initial_radius reads back to the run's R_0 exactly (it was
+// written with six decimals: 1.2345678901234e-7 read "0.000000").
+TEST(Options, TheHeaderRecordsTheInitialRadiusExactly) {
+  const std::string out = scratch_dir("options-radius") + "/x.exr";
+  const double radius = 1.2345678901234e-7;
+  CliResult r = run_cli(render_base(out) + " --method ups --iterations 1 --photons 10 --quiet --radius 1.2345678901234e-7");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::string text;
+  for (const auto& [key, value] : read_exr(out).metadata)
+    if (key == "initial_radius") text = value;
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(std::stod(text), radius) << text;
+}
+
 std::set<std::string> header_keys(const std::string& exr) {
   std::set<std::string> keys;
   for (const auto& [key, value] : read_exr(exr).metadata) keys.insert(key);

@@ -113,7 +113,7 @@ TEST(RaysHits, BadRaysAreRefusedByIndex) {
   std::remove(path.c_str());
 }
 
-// conventions/rays-hits.md: directions are normalized, and t is measured
+// notes/formats.md, "Rays and hits": directions are normalized, and t is measured
 // in their lengths; a longer one would report t in the wrong unit.
 TEST(RaysHits, DirectionsNotOfUnitLengthAreRefused) {
   std::string path = temp_path("non_unit.rays");

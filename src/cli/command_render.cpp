@@ -31,6 +31,14 @@ namespace ps {
 namespace {
 
 // "out/cornell.exr" -> "out/cornell": where the run's side files go.
+// A double as text that reads back to the same double (the header's
+// std::to_string gave six decimals: an R_0 below 5e-7 read "0.000000").
+std::string exact_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
 std::string output_stem(const std::string& out_path) {
   std::filesystem::path p(out_path);
   return (p.parent_path() / p.stem()).string();
@@ -181,7 +189,7 @@ MethodResult render_sppm(const RenderContext& ctx, const Args& args, const PathO
   add_timings(renderer.stats().timings, &r.timings);
   r.image.metadata = {{"iterations_run", std::to_string(renderer.iterations())},
                       {"photon_paths", std::to_string(renderer.photon_paths())},
-                      {"initial_radius", std::to_string(renderer.initial_radius())}};
+                      {"initial_radius", exact_text(renderer.initial_radius())}};
   return r;
 }
 

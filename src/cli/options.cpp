@@ -98,6 +98,9 @@ void check_value(const Option& o, const std::string& value, MethodSet method) {
       if (c && value == c) return;
     throw InputError(name + ": unknown value '" + value + "' (" + choice_list(o) + ")");
   }
+  // A file name given empty (`--stats=`, `--stats ""`) would switch the
+  // output off without a word: refused.
+  if (o.kind == OptionKind::text && value.empty()) throw InputError(name + " needs a value " + o.value_name + ", got ''");
   if (!is_number(o.kind)) return;
   const OptionRange r = range_for(o, method);
   bool inside = false;

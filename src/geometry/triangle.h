@@ -1,6 +1,6 @@
 // A triangle as every stage sees it: three world-space vertices, counter-
 // clockwise on the front side. Its number is its index in the scene's list
-// (conventions/rays-hits.md); the BVH and the emitters refer to it by that.
+// (notes/formats.md, "Rays and hits"); the BVH and the emitters refer to it by that.
 #pragma once
 
 #include <array>

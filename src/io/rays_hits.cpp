@@ -13,7 +13,7 @@ namespace ps {
 
 namespace {
 
-// conventions/rays-hits.md: directions are normalized, and t is reported
+// notes/formats.md, "Rays and hits": directions are normalized, and t is reported
 // in units of their length. Float rounding leaves a normalized direction
 // within about 1e-7 of unit length; this tolerance refuses any other.
 constexpr double kUnitTolerance = 1e-4;

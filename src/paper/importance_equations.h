@@ -29,15 +29,18 @@ namespace ps {
 // Every channel of T and of the weight must be finite and >= 0.
 Rgb eye_path_throughput_scattered(const Rgb& T, const Rgb& scattering_weight);
 
-// The Russian roulette of Section 3.1 ("Russian Roulette is also applied to
-// terminate eye rays with suitable probability") on the estimate of T: a
+// Eq. (7)'s estimate, continued: the Russian roulette of Section 3.1
+// ("Russian Roulette is also applied to terminate eye rays with suitable
+// probability") on the estimate of T: a
 // path that survives with probability q carries T / q, so the expected
 // throughput stays T (q * T / q + (1 - q) * 0). q must lie in (0, 1] (the
 // division is guarded: q = 0 would kill every path, so none survives to
 // be divided) and T be finite and >= 0; else std::invalid_argument.
 Rgb eye_path_throughput_survived(const Rgb& T, double q);
 
-// Eqs. (6)/(7), Section 3.1: the visual importance of one hit point,
+// Eqs. (6)/(7), Section 3.1: the visual importance
+//   I = integral over Omega of W_e(x_0 -> x_1) T(x') dmu(x),
+// estimated with the one eye path of each hit point:
 //   I_j = W_e(x_0 -> x_1) * T(x'),
 // W_e the importance emitted along the eye ray (1 per ray in the paper),
 // T(x') the eye path's throughput up to the hit point (Eq. (7): the product

@@ -1,5 +1,5 @@
-// The one table of the command line's options (style.md: "one table of
-// defaults, printed with --help and dumped into every run's statistics"):
+// The one table of the command line's options, the one source of every
+// default (printed with --help and dumped into every run's statistics):
 // per option its default, the values it allows (a range, per method where
 // the methods differ, or a list of choices), the methods of `render` that
 // read it and the commands that take it. The settings structs take their
@@ -151,7 +151,7 @@ inline constexpr Option width = integer_option("--width", "W", 256, 1, 16384, kE
 inline constexpr Option height = integer_option("--height", "H", 256, 1, 16384, kEveryMethod, "image height in pixels");
 inline constexpr Option seed = with_commands(
     integer_option("--seed", "S", 1, 0, double(1LL << 62), kTracingMethods,
-                   "random seed: the same seed and arguments give a bit-identical image (trace-photons: of --write-u)"),
+                   "random seed: the same seed and arguments give a bit-identical image, without --seconds (trace-photons: of --write-u)"),
     "render trace-photons");
 // Depth 0 leaves a photon path no surface to land on: SPPM needs 1.
 // A command without --method (trace-photons) takes the values every method
