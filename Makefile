@@ -85,15 +85,16 @@ clean:
 #   make experiments        the full experiment into notes/results/full/ (about 16 h)
 #   make references-scaled  the references at a sixteenth of the pixels (about 32 min)
 #   make experiments-scaled the experiment at a sixteenth of pixels, photons and
-#                           time, into notes/results/scaled/ (about 65 min)
+#                           time, into notes/results/scaled-v2/ (about 65 min; the
+#                           first run, made by older code, stays in notes/results/scaled/)
 #   make experiments-quick  the same pipeline, small, into notes/results/quick/ (minutes)
 #   make experiments-sweep  each method at 9 settings (photons per pass x R_0) on the
-#                           Door and the Dark Room, into notes/results/$(VARIANT)/sweep.csv
-#                           and sweep_best.md (scaled: 10.1 h in all; run it in parts:
+#                           Door and the Dark Room, into the variant's results (scaled-v2)/sweep.csv
+#                           and sweep_best.md (scaled: 2.9 h in all, at 37.5 s; run it in parts:
 #                           SCENES=door, SEEDS=1, METHODS="ups rapt"; it resumes)
 #   make experiments-sweep-plan  the sweep's runs still to do and their machine time
 #   make experiments-hard-door   the Door opened 3 degrees, every method, 3 seeds at
-#                           the longest Door budget, into notes/results/$(VARIANT)/hard_door/
+#                           the longest Door budget, into the variant's results (scaled-v2)/hard_door/
 #                           (scaled: 1.1 h of runs and an 8 min reference)
 # VARIANT is scaled unless given (quick: the same in minutes, as a check).
 # Runs resume: a finished run is kept, so each target can be stopped and rerun.

@@ -8,7 +8,8 @@
 # summarize.sh and make_plots.sh.
 #
 #   tests/experiments/hard_door.sh [quick|scaled] [OUT_DIR]
-#       (default scaled, into notes/results/<variant>/hard_door)
+#       (default scaled, into notes/results/scaled-v2/hard_door; runs_lib.sh,
+#       variant_results_dir)
 #
 # scaled: 160x120, 12.5K photons per pass, 225 s per run, seeds 1 2 3, the
 # reference 16384 spp (~8 min of one core, rendered first so that it does
@@ -31,7 +32,7 @@ case "$variant" in
   scaled) w=160 h=120 photons=12500 budget=${BUDGET:-225} spp=${SPP:-16384} ;;
   *) echo "usage: $0 [quick|scaled] [OUT_DIR]" >&2; exit 2 ;;
 esac
-OUT=${2:-notes/results/$variant/hard_door}
+OUT=${2:-$(variant_results_dir "$variant")/hard_door}
 BIN=${PHOTONSHOOT:-build/photonshoot}
 GEN=${GENERATE_SCENES:-build/generate_scenes}
 JOBS=${JOBS:-2}

@@ -42,7 +42,7 @@
 #          start over.
 #
 # Environment: JOBS (runs at once, default 2; each run is single-threaded),
-# RESULTS_DIR (instead of notes/results/<variant>), REF_DIR (instead of
+# RESULTS_DIR (instead of notes/results/<variant>, scaled: scaled-v2), REF_DIR (instead of
 # scenes/, or scenes/reference-scaled/ for scaled: where the references are
 # looked for),
 # SEEDS (e.g. "1 2 3 4 5"), SCENES (e.g. "door"), METHODS (e.g. "pt ups"):
@@ -72,7 +72,7 @@ BIN=${PHOTONSHOOT:-build/photonshoot}
 [ -x "$BIN" ] || { echo "run_experiments.sh: $BIN not found; build first (make build)" >&2; exit 1; }
 JOBS=${JOBS:-2}
 TIME_SCALE=${TIME_SCALE:-1}
-OUT=${RESULTS_DIR:-notes/results/$variant}
+OUT=${RESULTS_DIR:-$(variant_results_dir "$variant")}
 if [ "$variant" = scaled ]; then REF_DIR=${REF_DIR:-scenes/reference-scaled}; else REF_DIR=${REF_DIR:-scenes}; fi
 # What runs (the subset asked for) and what the tables cover (the
 # variant's whole set, and the subset).

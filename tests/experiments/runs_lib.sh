@@ -17,6 +17,11 @@ variant_scenes() {
     full) printf '%s\n' "door 640 480 200000 -1 600,3600" "darkroom 640 480 100000 -1 3600" "cornell 512 512 50000 0 1800" ;;
   esac
 }
+# Where a variant's runs and tables go by default: scaled into scaled-v2,
+# the second run (issue 15, on the consistent defaults); notes/results/scaled
+# keeps the first run (issue 5), made by older code, which a resumed run
+# must not mix with (a kept run is not re-made when the code changes).
+variant_results_dir() { if [ "$1" = scaled ]; then echo notes/results/scaled-v2; else echo "notes/results/$1"; fi; }
 variant_seeds() { if [ "$1" = quick ]; then echo "1 2"; else echo "1 2 3"; fi; }
 
 method_flags() {

@@ -9,24 +9,25 @@
 #
 #   tests/experiments/sweep.sh quick|scaled|full
 #
-# Budgets: each scene's shortest budget of the variant (run_experiments.sh):
-# scaled Door 37.5 s, Dark Room 225 s; quick 2 s and 8 s; BUDGET (seconds)
-# sets one budget for both scenes. R_0 in metres: the default one (four
-# footprints, from one eye pass; sweep/r0_<scene>.txt) times FOOTPRINTS / 4.
+# Budget: the variant's shortest Door budget, for both scenes (scaled
+# 37.5 s, quick 2 s; full 600 s). A best setting is best at that time
+# (a longer budget may favour a smaller R_0); BUDGET (seconds) sets another. R_0 in metres: the
+# default one (four footprints, from one eye pass; sweep/r0_<scene>.txt)
+# times FOOTPRINTS / 4.
 #
 # Machine time: printed before the runs (runs still to do x budget). The
 # whole scaled sweep: 2 scenes x 5 methods x 9 settings x 3 seeds + pt 2 x 3
-# = 276 runs, 138 x 37.5 s + 138 x 225 s = 10.1 h of machine time. Split
-# it into stretches under 2.5 h with the subsets below (the runs resume:
-# a finished run, its final.csv written, is kept; an interrupted one starts
-# over): e.g. SCENES=door (1.5 h); SCENES=darkroom SEEDS=1 METHODS="ups rapt
-# rapt-paper" (1.7 h), METHODS="ours-paper ours-mh pt" (1.2 h); and so for
-# seeds 2 and 3. Set DRY_RUN=1 to print the plan and its time only.
+# = 276 runs x 37.5 s = 2.9 h of machine time (1.5 h wall with JOBS=2).
+# Split it into stretches with the subsets below (the runs resume: a
+# finished run, its final.csv written, is kept; an interrupted one starts
+# over): e.g. SCENES=door, then SCENES=darkroom (1.4 h of machine each);
+# METHODS="ups rapt ours-mh pt" (1.75 h), then METHODS="rapt-paper
+# ours-paper" (1.1 h). Set DRY_RUN=1 to print the plan and its time only.
 #
 # Environment: JOBS (runs at once, default 2), SCENES (door darkroom),
 # SEEDS (the variant's: quick 1 2, else 1 2 3), METHODS (ups rapt
 # rapt-paper ours-paper ours-mh pt), PHOTON_FACTORS (0.25 1 4), FOOTPRINTS
-# (1 2 4), BUDGET, RESULTS_DIR (notes/results/<variant>), REF_DIR (as
+# (1 2 4), BUDGET, RESULTS_DIR (notes/results/<variant>, scaled: scaled-v2), REF_DIR (as
 # run_experiments.sh), PHOTONSHOOT, DRY_RUN.
 #
 # Output, under notes/results/<variant>/: sweep/runs/<scene>_<budget>s_<method>_p<factor>_r<footprints>_s<seed>/
@@ -47,7 +48,7 @@ esac
 BIN=${PHOTONSHOOT:-build/photonshoot}
 [ -x "$BIN" ] || { echo "sweep.sh: $BIN not found; build first (make build)" >&2; exit 1; }
 JOBS=${JOBS:-2}
-OUT=${RESULTS_DIR:-notes/results/$variant}
+OUT=${RESULTS_DIR:-$(variant_results_dir "$variant")}
 if [ "$variant" = scaled ]; then REF_DIR=${REF_DIR:-scenes/reference-scaled}; else REF_DIR=${REF_DIR:-scenes}; fi
 RUN_SCENES=${SCENES:-door darkroom}
 RUN_SEEDS=${SEEDS:-$(variant_seeds "$variant")}
@@ -84,8 +85,9 @@ manifest=$sweep/manifest.tsv
 printf 'scene\tbudget_seconds\tmethod\tseed\twidth\theight\tphotons\texposure\treference\tdir\tphoton_factor\tfootprints\tradius\n' > "$manifest"
 jobs_file=$sweep/jobs.txt
 : > "$jobs_file"
-while read -r scene w h photons exposure budgets; do
-  budget=${BUDGET:-${budgets%%,*}}
+door_budgets=$(variant_scenes "$variant" | awk '$1 == "door" { print $6 }')
+while read -r scene w h photons exposure _budgets; do
+  budget=${BUDGET:-${door_budgets%%,*}}
   r0=$(default_r0 "$scene" "$w" "$h")
   for method in $METHODS_ALL; do
     if [ "$method" = pt ]; then factors=1; fps=-; else factors=$PHOTON_FACTORS; fps=$FOOTPRINTS; fi
