@@ -82,10 +82,10 @@ clean:
 
 # The paper's experiments (issue #5; tests/experiments/, notes/results.md):
 #   make references         the reference image per scene into scenes/ (hours)
-#   make experiments        the full experiment into notes/results/full/ (about 16 h)
+#   make experiments        the full experiment into notes/results/full/ (about 24 h)
 #   make references-scaled  the references at a sixteenth of the pixels (about 32 min)
 #   make experiments-scaled the experiment at a sixteenth of pixels, photons and
-#                           time, into notes/results/scaled-v2/ (about 65 min; the
+#                           time, into notes/results/scaled-v2/ (about 90 min; the
 #                           first run, made by older code, stays in notes/results/scaled/)
 #   make experiments-quick  the same pipeline, small, into notes/results/quick/ (minutes)
 #   make experiments-sweep  each method at 9 settings (photons per pass x R_0) on the
