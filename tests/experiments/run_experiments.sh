@@ -140,7 +140,7 @@ wall=$(( $(date +%s) - wall_start ))
   echo
   echo "- command: \`tests/experiments/run_experiments.sh $variant\` (JOBS=$JOBS, SEEDS=\"$SEEDS\", TIME_SCALE=$TIME_SCALE)"
   first_stats=$(tail -n +2 "$manifest" | head -n 1 | cut -f10)/stats.json
-  echo "- photonshoot $(awk -F'"' '$2 == "version" { print $4; exit }' "$first_stats"), commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown)$(git diff --quiet HEAD -- src 2>/dev/null || echo ' (src/ modified)')"
+  echo "- photonshoot $(awk -F'"' '$2 == "version" { print $4; exit }' "$first_stats"), binary \`$BIN\` of $(date -u -r "$BIN" '+%Y-%m-%d %H:%M UTC'); the checkout at commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown)$(git diff --quiet HEAD -- src 2>/dev/null || echo ' (src/ modified)') (the binary's source only if it was built from it)"
   echo "- machine: $(nproc) cores, $(uname -m); runs in parallel: $JOBS (each single-threaded)"
   echo "- wall clock: $wall s in all, of which $runs_seconds s for the references and runs"
   echo "- methods: $METHODS; seeds: $SEEDS"
