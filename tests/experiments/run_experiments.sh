@@ -42,7 +42,7 @@
 #          start over.
 #
 # Environment: JOBS (runs at once, default 2; each run is single-threaded),
-# RESULTS_DIR (instead of notes/results/<variant>), REF_DIR (instead of
+# RESULTS_DIR (instead of notes/results/<variant>, scaled: scaled-v2), REF_DIR (instead of
 # scenes/, or scenes/reference-scaled/ for scaled: where the references are
 # looked for),
 # SEEDS (e.g. "1 2 3 4 5"), SCENES (e.g. "door"), METHODS (e.g. "pt ups"):
@@ -72,7 +72,7 @@ BIN=${PHOTONSHOOT:-build/photonshoot}
 [ -x "$BIN" ] || { echo "run_experiments.sh: $BIN not found; build first (make build)" >&2; exit 1; }
 JOBS=${JOBS:-2}
 TIME_SCALE=${TIME_SCALE:-1}
-OUT=${RESULTS_DIR:-notes/results/$variant}
+OUT=${RESULTS_DIR:-$(variant_results_dir "$variant")}
 if [ "$variant" = scaled ]; then REF_DIR=${REF_DIR:-scenes/reference-scaled}; else REF_DIR=${REF_DIR:-scenes}; fi
 # What runs (the subset asked for) and what the tables cover (the
 # variant's whole set, and the subset).
@@ -140,7 +140,7 @@ wall=$(( $(date +%s) - wall_start ))
   echo
   echo "- command: \`tests/experiments/run_experiments.sh $variant\` (JOBS=$JOBS, SEEDS=\"$SEEDS\", TIME_SCALE=$TIME_SCALE)"
   first_stats=$(tail -n +2 "$manifest" | head -n 1 | cut -f10)/stats.json
-  echo "- photonshoot $(awk -F'"' '$2 == "version" { print $4; exit }' "$first_stats"), commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown)$(git diff --quiet HEAD -- src 2>/dev/null || echo ' (src/ modified)')"
+  echo "- photonshoot $(awk -F'"' '$2 == "version" { print $4; exit }' "$first_stats"), binary \`$BIN\` of $(date -u -r "$BIN" '+%Y-%m-%d %H:%M UTC'); the checkout at commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown)$(git diff --quiet HEAD -- src 2>/dev/null || echo ' (src/ modified)') (the binary's source only if it was built from it)"
   echo "- machine: $(nproc) cores, $(uname -m); runs in parallel: $JOBS (each single-threaded)"
   echo "- wall clock: $wall s in all, of which $runs_seconds s for the references and runs"
   echo "- methods: $METHODS; seeds: $SEEDS"
