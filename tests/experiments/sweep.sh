@@ -82,6 +82,9 @@ default_r0() {
 }
 
 manifest=$sweep/manifest.tsv
+# A dry run finds no references: its manifest goes to a temporary file, so
+# that it never overwrites the one of the runs made.
+if [ "${DRY_RUN:-0}" = 1 ]; then manifest=$(mktemp); trap 'rm -f "$manifest"' EXIT; fi
 printf 'scene\tbudget_seconds\tmethod\tseed\twidth\theight\tphotons\texposure\treference\tdir\tphoton_factor\tfootprints\tradius\n' > "$manifest"
 jobs_file=$sweep/jobs.txt
 : > "$jobs_file"
