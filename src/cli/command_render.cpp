@@ -30,7 +30,6 @@ namespace ps {
 
 namespace {
 
-// "out/cornell.exr" -> "out/cornell": where the run's side files go.
 // A double as text that reads back to the same double (the header's
 // std::to_string gave six decimals: an R_0 below 5e-7 read "0.000000").
 std::string exact_text(double v) {
@@ -39,6 +38,7 @@ std::string exact_text(double v) {
   return buf;
 }
 
+// "out/cornell.exr" -> "out/cornell": where the run's side files go.
 std::string output_stem(const std::string& out_path) {
   std::filesystem::path p(out_path);
   return (p.parent_path() / p.stem()).string();

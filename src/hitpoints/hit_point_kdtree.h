@@ -33,10 +33,10 @@
 // receive a photon landing at q: Eq. (3)'s "within R_i(S)"),
 // any_containing_if (the same, stopping at the first accepted one: RAPT's
 // V(p)), for_each_within (the hit points within a fixed distance d: Eq.
-// (8)'s neighbours; M(p) comes from MaxImportanceGrid) and any_within_if (is an accepted hit
-// point within the fixed visibility radius: U(p), Section 4.3). Callbacks
-// are templates, inlined into the traversal: no std::function in the
-// photon pass's inner loop.
+// (8)'s neighbours; M(p) comes from MaxImportanceGrid) and any_within_if
+// (is an accepted hit point within the fixed visibility radius: U(p),
+// Section 4.3). Callbacks are templates, inlined into the traversal: no
+// std::function in the photon pass's inner loop.
 #pragma once
 
 #include <cstdint>

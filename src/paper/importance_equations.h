@@ -31,8 +31,8 @@ Rgb eye_path_throughput_scattered(const Rgb& T, const Rgb& scattering_weight);
 
 // Eq. (7)'s estimate, continued: the Russian roulette of Section 3.1
 // ("Russian Roulette is also applied to terminate eye rays with suitable
-// probability") on the estimate of T: a
-// path that survives with probability q carries T / q, so the expected
+// probability") on the estimate of T: a path that survives with
+// probability q carries T / q, so the expected
 // throughput stays T (q * T / q + (1 - q) * 0). q must lie in (0, 1] (the
 // division is guarded: q = 0 would kill every path, so none survives to
 // be divided) and T be finite and >= 0; else std::invalid_argument.

@@ -10,10 +10,10 @@
 #   tests/experiments/sweep.sh quick|scaled|full
 #
 # Budget: the variant's shortest Door budget, for both scenes (scaled
-# 37.5 s, quick 2 s; full 600 s). A best setting is best at that time
-# (a longer budget may favour a smaller R_0); BUDGET (seconds) sets another. R_0 in metres: the
-# default one (four footprints, from one eye pass; sweep/r0_<scene>.txt)
-# times FOOTPRINTS / 4.
+# 37.5 s, quick 2 s; full 600 s). A best setting is best at that time (a
+# longer budget may favour a smaller R_0); BUDGET (seconds) sets another.
+# R_0 in metres: the default one (four footprints, from one eye pass;
+# sweep/r0_<scene>.txt) times FOOTPRINTS / 4.
 #
 # Machine time: printed before the runs (runs still to do x budget). The
 # whole scaled sweep: 2 scenes x 5 methods x 9 settings x 3 seeds + pt 2 x 3
