@@ -21,6 +21,7 @@
 #include "sppm/sppm_renderer.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/exact_text.h"
 #include "util/interrupt.h"
 #include "util/json_writer.h"
 #include "util/memory.h"
@@ -29,14 +30,6 @@
 namespace ps {
 
 namespace {
-
-// A double as text that reads back to the same double (the header's
-// std::to_string gave six decimals: an R_0 below 5e-7 read "0.000000").
-std::string exact_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 // "out/cornell.exr" -> "out/cornell": where the run's side files go.
 std::string output_stem(const std::string& out_path) {

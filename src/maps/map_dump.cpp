@@ -9,6 +9,7 @@
 #include "image/false_colour.h"
 #include "image/png_preview.h"
 #include "util/error.h"
+#include "util/exact_text.h"
 
 namespace ps {
 
@@ -33,12 +34,6 @@ Metadata map_metadata(const PixelMap& map, const std::string& name) {
   return {{"map", name}, {"valid_pixels", std::to_string(valid_range(map).count)}};
 }
 
-std::string exact(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", v);  // round-trips a double
-  return text;
-}
-
 }  // namespace
 
 void dump_pixel_map(const PixelMap& map, const std::string& name, const std::string& path_stem) {
@@ -56,7 +51,7 @@ void dump_importance_maps(const ImportanceMaps& maps, const std::string& dir) {
   for (const auto& [name, map] : dumped) {
     Metadata metadata = map_metadata(*map, name);
     metadata.push_back({"density_was_zero", maps.density_was_zero ? "1" : "0"});
-    metadata.push_back({"rho_mid", exact(maps.rho_mid)});
+    metadata.push_back({"rho_mid", exact_text(maps.rho_mid)});
     metadata.push_back({"scale_was_flat", maps.scale_was_flat ? "1" : "0"});
     write_map_files(*map, dir + "/" + name, std::move(metadata));
   }

@@ -7,6 +7,7 @@
 #include "maps/map_dump.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/exact_text.h"
 
 namespace ps {
 
@@ -56,9 +57,7 @@ void dump_sppm_state(const SppmRenderer& renderer, int width, int height, const 
   if (renderer.has_chain()) {
     // With R and N_paths, this and its scale give the image's photon part:
     // pooled_flux (paper/sppm_equations.h) and the radiance estimate.
-    char scale[32];
-    std::snprintf(scale, sizeof scale, "%.17g", renderer.chain_image_scale());
-    flux_chain.metadata.emplace_back("image_scale", scale);
+    flux_chain.metadata.emplace_back("image_scale", exact_text(renderer.chain_image_scale()));
     flux_chain.metadata.emplace_back("photon_paths", std::to_string(renderer.photon_paths()));
     write_exr(dir + "/flux_chain.exr", flux_chain);
   }

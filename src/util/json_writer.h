@@ -9,15 +9,14 @@
 #include <utility>
 #include <vector>
 
+#include "util/exact_text.h"
+
 namespace ps {
 
 class JsonObject {
  public:
   JsonObject& add(const std::string& key, double v) {
-    char buf[64];
-    if (std::isfinite(v)) std::snprintf(buf, sizeof buf, "%.17g", v);
-    else std::snprintf(buf, sizeof buf, "null");  // JSON has no inf or NaN
-    items_.emplace_back(key, buf);
+    items_.emplace_back(key, std::isfinite(v) ? exact_text(v) : "null");  // JSON has no inf or NaN
     return *this;
   }
   JsonObject& add(const std::string& key, int64_t v) { items_.emplace_back(key, std::to_string(v)); return *this; }
@@ -28,12 +27,7 @@ class JsonObject {
   JsonObject& add(const std::string& key, const char* v) { return add(key, std::string(v)); }
   JsonObject& add(const std::string& key, const std::vector<double>& v) {
     std::string out = "[";
-    char buf[64];
-    for (size_t i = 0; i < v.size(); ++i) {
-      if (std::isfinite(v[i])) std::snprintf(buf, sizeof buf, "%.17g", v[i]);
-      else std::snprintf(buf, sizeof buf, "null");
-      out += (i ? ", " : "") + std::string(buf);
-    }
+    for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + (std::isfinite(v[i]) ? exact_text(v[i]) : "null");
     items_.emplace_back(key, out + "]");
     return *this;
   }
