@@ -49,23 +49,12 @@ struct Comparison {
   std::string first_mismatch;
 };
 
-// Random rays from around the scene in random directions; one in ten gets a
-// random finite [tmin, tmax]. Everything the two queries return must agree.
-Comparison compare_with_brute_force(const Scene& scene, int rays, uint64_t seed) {
+// Everything the two queries return for each ray must agree, bit for bit.
+Comparison compare_rays(const Scene& scene, const std::vector<Ray>& rays) {
   Bvh bvh(scene.triangles, scene.degenerate);
-  Aabb b = scene_bounds(scene);
-  Vec3 margin = b.extent() * Real(0.2);
-  Rng rng(seed);
   Comparison c;
-  for (int i = 0; i < rays; ++i) {
-    Ray ray;
-    ray.o = uniform_in_box(rng, b.lo() - margin, b.hi() + margin);
-    ray.d = uniform_on_sphere(rng);
-    if (i % 10 == 0) {
-      Real size = length(b.extent());
-      ray.tmin = rng.uniform() * size * Real(0.5);
-      ray.tmax = ray.tmin + rng.uniform() * size;
-    }
+  for (size_t i = 0; i < rays.size(); ++i) {
+    const Ray& ray = rays[i];
     Hit h_bvh, h_brute;
     bool f_bvh = bvh.intersect(ray, &h_bvh);
     bool f_brute = intersect_brute_force(scene.triangles, scene.degenerate, ray, &h_brute);
@@ -92,6 +81,27 @@ Comparison compare_with_brute_force(const Scene& scene, int rays, uint64_t seed)
     }
   }
   return c;
+}
+
+// Random rays from around the scene in random directions; one in ten gets a
+// random finite [tmin, tmax].
+Comparison compare_with_brute_force(const Scene& scene, int rays, uint64_t seed) {
+  Aabb b = scene_bounds(scene);
+  Vec3 margin = b.extent() * Real(0.2);
+  Rng rng(seed);
+  std::vector<Ray> list;
+  for (int i = 0; i < rays; ++i) {
+    Ray ray;
+    ray.o = uniform_in_box(rng, b.lo() - margin, b.hi() + margin);
+    ray.d = uniform_on_sphere(rng);
+    if (i % 10 == 0) {
+      Real size = length(b.extent());
+      ray.tmin = rng.uniform() * size * Real(0.5);
+      ray.tmax = ray.tmin + rng.uniform() * size;
+    }
+    list.push_back(ray);
+  }
+  return compare_rays(scene, list);
 }
 
 // Copies of a few triangles, exact and with rotated vertex order, plus
@@ -264,8 +274,10 @@ TEST(Bvh, TiesGoToTheLowerTriangleNumber) {
   Scene s;
   add_triangle(&s, {5, 5, 5}, {6, 5, 5}, {5, 6, 5});  // elsewhere: number 0
   for (int i = 0; i < 10; ++i) add_triangle(&s, {0, 0, 0}, {1, 0, 0}, {0, 1, 0});
+  std::vector<uint32_t> numbers;
+  for (uint32_t i = 0; i < s.triangles.size(); ++i) numbers.push_back(i);
+  ASSERT_GT(build_bvh(s.triangles, numbers).nodes.size(), 5u);
   Bvh bvh(s.triangles, s.degenerate);
-  ASSERT_GT(bvh.node_count(), 3u);
   Rng rng(6);
   for (int i = 0; i < 200; ++i) {
     Ray r;
@@ -403,6 +415,105 @@ TEST(Bvh, WatertightAtEdgesAndVerticesOfBox) {
   EXPECT_EQ(slipped_rays(far, Vec3(-1.2f, -0.6f, -2) + Vec3(1000, -2000, 3000),
                          Vec3(0.8f, 1, 0.2f) + Vec3(1000, -2000, 3000), 5, 10000, 9),
             0);
+}
+
+TEST(Bvh, MatchesBruteForceOnOneToAFewNodesOfTriangles) {
+  // A root that is a leaf (1 triangle), one wide node with some or all
+  // slots used, and two levels; large triangles, so that they overlap.
+  for (int n : {1, 2, 3, 4, 5, 7, 8, 9, 17, 65}) {
+    for (uint64_t seed : {1u, 2u, 3u}) {
+      Scene s = test::make_triangle_soup(n, Real(0.3), 60 + seed * 100 + uint64_t(n));
+      Comparison c = compare_with_brute_force(s, 2000, seed);
+      EXPECT_EQ(c.mismatches, 0) << n << " triangles, seed " << seed << ": " << c.first_mismatch;
+      EXPECT_GT(c.hits, 0) << n;
+    }
+  }
+}
+
+// Squares of side 0.5 on a lattice, in the planes x, y or z = i / 2, each
+// present with probability 0.35: many boxes share face planes, and many
+// triangles share their edges with those planes.
+Scene make_lattice_scene(uint64_t seed) {
+  Scene s;
+  Rng rng(seed);
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int i = 0; i < 4; ++i) {
+      for (int j = 0; j < 3; ++j) {
+        for (int k = 0; k < 3; ++k) {
+          if (rng.uniform() >= Real(0.35)) continue;
+          auto at = [&](int u, int v) {
+            Real p[3];
+            p[axis] = Real(i) * Real(0.5);
+            p[(axis + 1) % 3] = Real(j + u) * Real(0.5);
+            p[(axis + 2) % 3] = Real(k + v) * Real(0.5);
+            return Vec3(p[0], p[1], p[2]);
+          };
+          add_triangle(&s, at(0, 0), at(1, 0), at(1, 1));
+          add_triangle(&s, at(0, 0), at(1, 1), at(0, 1));
+        }
+      }
+    }
+  }
+  return s;
+}
+
+// Rays from lattice points (on the face planes of the boxes and often on
+// the squares themselves) along an axis, in a coordinate plane or in any
+// direction, zero components of either sign: the slab test's 0 * inf =
+// NaN case wherever the origin lies on a box's face plane.
+std::vector<Ray> lattice_rays(int count, uint64_t seed) {
+  Rng rng(seed);
+  std::vector<Ray> rays;
+  for (int i = 0; i < count; ++i) {
+    Ray r;
+    Real o[3], d[3];
+    for (int a = 0; a < 3; ++a) {
+      // Lattice coordinates (-0.5 to 2) and points halfway between them.
+      o[a] = Real(int(rng.next_u32() % 11) - 2) * Real(0.25);
+      int pick = int(rng.next_u32() % 3);
+      d[a] = pick == 0 ? Real(0) : pick == 1 ? Real(-0.0f) : rng.uniform() - Real(0.5);
+    }
+    if (d[0] == 0 && d[1] == 0 && d[2] == 0) d[rng.next_u32() % 3] = rng.next_u32() % 2 ? 1 : -1;
+    r.o = Vec3(o[0], o[1], o[2]);
+    r.d = Vec3(d[0], d[1], d[2]);
+    if (i % 7 == 0) r.tmax = rng.uniform() * 2;
+    rays.push_back(r);
+  }
+  return rays;
+}
+
+TEST(Bvh, MatchesBruteForceForRaysInTheBoxesFacePlanes) {
+  for (uint64_t seed : {1u, 2u, 3u, 4u}) {
+    Scene s = make_lattice_scene(seed);
+    Comparison c = compare_rays(s, lattice_rays(20000, seed));
+    EXPECT_EQ(c.mismatches, 0) << "seed " << seed << ": " << c.first_mismatch;
+    EXPECT_GT(c.hits, c.rays / 10);
+  }
+}
+
+TEST(Bvh, MatchesBruteForceOnThePathologicalTree) {
+  // The unbalanced tree of DepthStaysWithinTheStackOnPathologicalInput,
+  // walked by rays along +-x from between its first 22 triangles (the
+  // deepest levels; farther out a triangle of size 1 is below the error
+  // bound of t at its distance, and even brute force finds no hit).
+  Scene s;
+  for (int i = 0; i < 120; ++i) {
+    Real x = std::ldexp(Real(1), i);
+    add_triangle(&s, {x, 0, 0}, {x, 1, 0}, {x, 0, 1});
+  }
+  Rng rng(12);
+  std::vector<Ray> rays;
+  for (int i = 0; i < 5000; ++i) {
+    Ray r;
+    r.o = Vec3(std::ldexp(Real(1), int(rng.next_u32() % 22)) * Real(1.5), rng.uniform() * Real(0.6),
+               rng.uniform() * Real(0.6));
+    Real slope = i % 4 < 2 ? 0 : (rng.uniform() - Real(0.5)) * Real(1e-3);  // half exactly along x
+    r.d = normalize(Vec3(i % 2 ? 1 : -1, slope, 0));
+    rays.push_back(r);
+  }
+  Comparison c = compare_rays(s, rays);
+  EXPECT_EQ(c.mismatches, 0) << c.first_mismatch;
+  EXPECT_GT(c.hits, c.rays / 2);
 }
 
 }  // namespace

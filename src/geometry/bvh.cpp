@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "geometry/aabb.h"
+#include "geometry/bvh_wide_slab.h"
 #include "geometry/triangle_intersect.h"
 #include "util/error.h"
 
@@ -37,38 +38,76 @@ bool closer(const TriangleHit& h, int32_t number, const TriangleHit& best, int32
   return best_number < 0 || h.t < best.t || (h.t == best.t && number < best_number);
 }
 
+// A child waiting on the traversal stack: a wide node (count 0) or a leaf,
+// with the entry distance its box test gave.
+struct PendingChild {
+  uint32_t offset;
+  uint32_t count;
+  float entry;
+};
+
+// A wide node visited pushes at most kBvhWidth children and one of them is
+// taken up again, so the stack grows by at most kBvhWidth - 1 per level
+// below the root (the constructor bounds the depth by kBvhStackSize).
+constexpr int kWideStackSize = (kBvhWidth - 1) * kBvhStackSize + 1;
+
 // Visits the leaves whose boxes the ray's [tmin, tmax] overlaps; `tmax`
 // may shrink during the walk (it is re-read at every node). visit_leaf(first,
-// count) returns true to stop. A node's box is tested when the node is
-// taken up, against the then current tmax; of an interior node's two
-// children the one on the ray's near side of the split axis is walked first
-// (the first child holds the lower centroids, so a negative direction walks
-// the second first) and the other is deferred on the stack. Which children
-// are visited first changes no answer (the tie rule above), only the time:
-// this order beat testing both children at their parent and ordering them
-// by entry distance, in the path tracer and on bench_trace's rays alike
-// (notes/design.md, "Speed").
+// count) returns true to stop. All boxes of a wide node are tested at once
+// (wide_slab_test); the children hit are walked nearest entry first, the
+// others deferred with their entry distance, which is compared again with
+// the then current tmax when they are taken up (a child entered beyond it
+// would fail its slab test now). Which children are visited first changes
+// no answer (the tie rule above), only the time. `triangles` is read only
+// to prefetch: a pushed child's first cache lines are requested when it is
+// pushed, so that the loads of the node walked first overlap with those of
+// its siblings (about 12 % more rays per second on the 129K-triangle
+// Cornell, measured with 4-wide nodes).
 template <class VisitLeaf>
-void traverse(const std::vector<BvhNode>& nodes, const Ray& ray, const Real& tmax, VisitLeaf visit_leaf) {
+void traverse(const std::vector<BvhWideNode>& nodes, const std::vector<Triangle>& triangles, const Ray& ray,
+              const Real& tmax, VisitLeaf visit_leaf) {
   if (nodes.empty()) return;
-  SlabRay slab(ray);
-  Real prune_tmin = ray.tmin - std::abs(ray.tmin) * kPruneMargin;
-  uint32_t stack[kBvhStackSize];
+  WideSlabRay slab(ray);
+  __m128 prune_tmin = _mm_set1_ps(ray.tmin - std::abs(ray.tmin) * kPruneMargin);
+  PendingChild stack[kWideStackSize];
   int size = 0;
   uint32_t current = 0;
   for (;;) {
-    const BvhNode& node = nodes[current];
-    if (slab_test(node.bounds, slab, prune_tmin, tmax + tmax * kPruneMargin)) {
-      if (node.count == 0) {
-        bool second_first = slab.is_neg[node.axis] != 0;
-        stack[size++] = second_first ? node.offset : node.offset + 1;
-        current = second_first ? node.offset + 1 : node.offset;
-        continue;
+    const BvhWideNode& node = nodes[current];
+    float entry[kBvhWidth];
+    __m128 prune_tmax = _mm_set1_ps(tmax + tmax * kPruneMargin);
+    int hit = wide_slab_test(node, slab, prune_tmin, prune_tmax, entry) & ((1 << node.children) - 1);
+    // Push the children hit, sorted as they come so that the nearest is on
+    // top (insertion sort: mostly 1 to 3 of them). A loop over the set bits
+    // (count trailing zeros) instead of over the slots was 8 % slower.
+    int base = size;
+    for (int i = 0; i < kBvhWidth; ++i) {
+      if ((hit >> i & 1) == 0) continue;
+      PendingChild c{node.offset[i], node.count[i], entry[i]};
+      if (c.count == 0) {
+        const char* lines = reinterpret_cast<const char*>(&nodes[c.offset]);
+        for (size_t line = 0; line < sizeof(BvhWideNode); line += 64) _mm_prefetch(lines + line, _MM_HINT_T0);
+      } else {
+        _mm_prefetch(reinterpret_cast<const char*>(&triangles[c.offset]), _MM_HINT_T0);
       }
-      if (visit_leaf(node.offset, node.count)) return;
+      int k = size++;
+      while (k > base && stack[k - 1].entry < c.entry) {
+        stack[k] = stack[k - 1];
+        --k;
+      }
+      stack[k] = c;
     }
-    if (size == 0) return;
-    current = stack[--size];
+    // Take up children, nearest first, until the next wide node to open.
+    for (;;) {
+      if (size == 0) return;
+      PendingChild c = stack[--size];
+      if (c.entry > tmax + tmax * kPruneMargin) continue;
+      if (c.count == 0) {
+        current = c.offset;
+        break;
+      }
+      if (visit_leaf(c.offset, c.count)) return;
+    }
   }
 }
 
@@ -85,11 +124,11 @@ Bvh::Bvh(const std::vector<Triangle>& triangles, const std::vector<uint8_t>& deg
     if (traceable(triangles, degenerate, t)) numbers.push_back(uint32_t(t));
   }
   BvhTree tree = build_bvh(triangles, numbers);
+  nodes_ = collapse_bvh(tree.nodes);
   // The build bounds the depth (bvh_build.cpp); a violation would overrun the stack.
-  if (bvh_depth(tree.nodes) > kBvhStackSize) {
+  if (bvh_wide_depth(nodes_) > kBvhStackSize) {
     throw RunError("BVH deeper than its traversal stack");
   }
-  nodes_ = std::move(tree.nodes);
   triangles_.reserve(tree.triangles.size());
   numbers_.reserve(tree.triangles.size());
   normals_.reserve(tree.triangles.size());
@@ -104,12 +143,12 @@ namespace {
 
 // The closest hit among the leaves, for rays with r.kz == kz.
 template <int kz>
-bool closest_hit(const std::vector<BvhNode>& nodes, const std::vector<Triangle>& triangles,
+bool closest_hit(const std::vector<BvhWideNode>& nodes, const std::vector<Triangle>& triangles,
                  const std::vector<int32_t>& numbers, const Ray& ray, const WatertightRay& wr, TriangleHit* best,
                  uint32_t* best_index) {
   int32_t best_number = -1;
   Real tmax = ray.tmax;
-  traverse(nodes, ray, tmax, [&](uint32_t first, uint32_t count) {
+  traverse(nodes, triangles, ray, tmax, [&](uint32_t first, uint32_t count) {
     for (uint32_t i = first; i < first + count; ++i) {
       TriangleHit h;
       if (intersect_triangle_along<kz>(wr, ray.tmin, tmax, triangles[i], &h) &&
@@ -126,10 +165,10 @@ bool closest_hit(const std::vector<BvhNode>& nodes, const std::vector<Triangle>&
 }
 
 template <int kz>
-bool any_hit(const std::vector<BvhNode>& nodes, const std::vector<Triangle>& triangles, const Ray& ray,
+bool any_hit(const std::vector<BvhWideNode>& nodes, const std::vector<Triangle>& triangles, const Ray& ray,
              const WatertightRay& wr) {
   bool found = false;
-  traverse(nodes, ray, ray.tmax, [&](uint32_t first, uint32_t count) {
+  traverse(nodes, triangles, ray, ray.tmax, [&](uint32_t first, uint32_t count) {
     TriangleHit h;
     for (uint32_t i = first; i < first + count; ++i) {
       if (intersect_triangle_along<kz>(wr, ray.tmin, ray.tmax, triangles[i], &h)) return found = true;

@@ -1,8 +1,7 @@
 // Bounding volume hierarchy over a list of triangles (hand-written, pbrt
-// style): binned SAH build, then a flattened node array (the two children
-// of an interior node side by side), traversed with a small fixed stack,
-// the child on the ray's near side of the split axis first, with the ray's
-// precomputed inverse direction. Degenerate triangles are left out; every
+// style): binned SAH build of a binary tree, collapsed into a 4-wide tree
+// (geometry/bvh_wide.h) whose 4 child boxes are tested at once in SSE
+// lanes, traversed with a small fixed stack, nearest child first. Degenerate triangles are left out; every
 // other triangle keeps its number (its index in the list) in the hits.
 //
 // Left out are the triangles flagged in `degenerate` (the scene reader's
@@ -16,7 +15,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "geometry/bvh_build.h"
+#include "geometry/bvh_wide.h"
 #include "geometry/hit.h"
 #include "geometry/ray.h"
 #include "geometry/triangle.h"
@@ -37,11 +36,11 @@ class Bvh {
   // Any hit with ray.tmin <= t <= ray.tmax (shadow rays: stops at the first).
   bool occluded(const Ray& ray) const;
 
-  size_t node_count() const { return nodes_.size(); }
+  size_t node_count() const { return nodes_.size(); }  // wide nodes
   size_t triangle_count() const { return triangles_.size(); }  // in the tree (degenerate ones excluded)
 
  private:
-  std::vector<BvhNode> nodes_;
+  std::vector<BvhWideNode> nodes_;  // the 4-wide tree the queries walk
   std::vector<Triangle> triangles_;  // vertex positions in tree order
   std::vector<int32_t> numbers_;     // their triangle numbers
   std::vector<Vec3> normals_;        // their unit_normal, computed once (fill_hit)
