@@ -62,8 +62,9 @@ constexpr Real kSlabFarScale = 1 + 2 * gamma(3);
 // the slab's plane; std::max(t0, x) and std::min(t1, x) keep t0 / t1 when x
 // is NaN, so such a slab leaves the interval unchanged (it does not
 // constrain the ray), which is the conservative answer. *entry receives
-// the start of that intersection, max(tmin, the near slab distances): the
-// BVH visits the nearer of two children first by it.
+// the start of that intersection, max(tmin, the near slab distances). The
+// BVH's SSE test (geometry/bvh_wide_slab.h) makes these operations lane by
+// lane and is tested against this one.
 inline bool slab_test(const Aabb& b, const SlabRay& r, Real tmin, Real tmax, Real* entry) {
   const Vec3& near_x = b.corner[r.is_neg[0]];
   const Vec3& far_x = b.corner[1 - r.is_neg[0]];

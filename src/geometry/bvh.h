@@ -1,8 +1,9 @@
 // Bounding volume hierarchy over a list of triangles (hand-written, pbrt
-// style): binned SAH build of a binary tree, collapsed into a 4-wide tree
-// (geometry/bvh_wide.h) whose 4 child boxes are tested at once in SSE
-// lanes, traversed with a small fixed stack, nearest child first. Degenerate triangles are left out; every
-// other triangle keeps its number (its index in the list) in the hits.
+// style): binned SAH build of a binary tree, collapsed into an 8-wide tree
+// (geometry/bvh_wide.h) whose child boxes are tested 4 at a time in SSE
+// lanes, traversed with a small fixed stack, nearest child first.
+// Degenerate triangles are left out; every other triangle keeps its number
+// (its index in the list) in the hits.
 //
 // Left out are the triangles flagged in `degenerate` (the scene reader's
 // Scene::degenerate) and those whose float normal is zero or not finite
@@ -40,7 +41,7 @@ class Bvh {
   size_t triangle_count() const { return triangles_.size(); }  // in the tree (degenerate ones excluded)
 
  private:
-  std::vector<BvhWideNode> nodes_;  // the 4-wide tree the queries walk
+  std::vector<BvhWideNode> nodes_;  // the 8-wide tree the queries walk (kBvhWidth)
   std::vector<Triangle> triangles_;  // vertex positions in tree order
   std::vector<int32_t> numbers_;     // their triangle numbers
   std::vector<Vec3> normals_;        // their unit_normal, computed once (fill_hit)
