@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 #include "geometry/bvh.h"
@@ -18,6 +19,26 @@ namespace {
 using test::Mesh;
 using test::uniform_in_box;
 using test::uniform_on_sphere;
+
+// next_up / next_down against libm's nextafter, bit for bit: the signed
+// zeros, denormals, the ends of the normal range, infinities, quiet and
+// signalling NaNs of both signs, then random bit patterns (NaNs included).
+TEST(Spawn, NextUpAndDownAreNextafterBitForBit) {
+  auto check = [](uint32_t bits) {
+    const Real v = bits_to_real(bits);
+    ASSERT_EQ(real_to_bits(next_up(v)), real_to_bits(std::nextafter(v, kInfinity))) << std::hex << bits;
+    ASSERT_EQ(real_to_bits(next_down(v)), real_to_bits(std::nextafter(v, -kInfinity))) << std::hex << bits;
+  };
+  const uint32_t edges[] = {0x00000000u, 0x00000001u, 0x00000002u, 0x007fffffu, 0x00800000u, 0x00800001u,
+                            0x3f7fffffu, 0x3f800000u, 0x7f7ffffeu, 0x7f7fffffu, 0x7f800000u, 0x7f800001u,
+                            0x7fbfffffu, 0x7fc00000u, 0x7fffffffu};
+  for (uint32_t e : edges) {
+    check(e);
+    check(e | 0x80000000u);  // the same magnitude, negative
+  }
+  Rng rng(13);
+  for (int i = 0; i < 1000000; ++i) check(rng.next_u32());
+}
 
 TEST(Spawn, OffsetRayOriginByHand) {
   // d = dot(|ng|, p_error) = 0.125 along z; every step below is exact.

@@ -7,6 +7,8 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 namespace ps {
@@ -27,8 +29,32 @@ constexpr Real gamma(int n) {
 }
 
 // The next representable Real towards +inf / -inf (used to round ray
-// origins away from surfaces, never as a fixed epsilon).
-inline Real next_up(Real v) { return std::nextafter(v, kInfinity); }
-inline Real next_down(Real v) { return std::nextafter(v, -kInfinity); }
+// origins away from surfaces, never as a fixed epsilon). The same bits as
+// std::nextafter(v, +/-kInfinity), written out: libm's is a call, made up
+// to three times per coordinate of every spawned ray. Positive floats order
+// like their bit patterns and negative ones in reverse, so a step is +/-1
+// on the bits (-inf up is -max, max up is +inf); both zeros step to the
+// smallest denormal of the direction's sign; the infinity of the direction
+// stays, and a NaN stays NaN, quieted as libm's v + y quiets it.
+inline Real bits_to_real(uint32_t bits) {
+  Real v;
+  std::memcpy(&v, &bits, sizeof v);
+  return v;
+}
+inline uint32_t real_to_bits(Real v) {
+  uint32_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  return bits;
+}
+inline Real next_up(Real v) {
+  if (!(v < kInfinity)) return v + v;  // +inf, NaN
+  if (v == 0) return bits_to_real(0x00000001u);
+  return bits_to_real(v > 0 ? real_to_bits(v) + 1 : real_to_bits(v) - 1);
+}
+inline Real next_down(Real v) {
+  if (!(v > -kInfinity)) return v + v;  // -inf, NaN
+  if (v == 0) return bits_to_real(0x80000001u);
+  return bits_to_real(v > 0 ? real_to_bits(v) - 1 : real_to_bits(v) + 1);
+}
 
 }  // namespace ps

@@ -113,12 +113,6 @@ bool sample_glass(const Material& m, const Vec3& ng, const Vec3& ns, const Vec3&
 
 }  // namespace
 
-double diffuse_cosine(const Vec3& ng, const Vec3& ns, const Vec3& wo, const Vec3& wi) {
-  OrientedNormals o = orient_normals(ng, ns, wo);
-  if (!(o.ns == o.ng) && !(dot(wi, o.ng) > 0)) return 0.0;  // light from behind the surface
-  return std::max(0.0, double(dot(wi, o.ns)));
-}
-
 bool sample_bsdf(const Material& m, const Vec3& ng, const Vec3& ns, const Vec3& wo, Real u_lobe, Real u1,
                  Real u2, TransportMode mode, BsdfSample* out) {
   switch (m.kind) {

@@ -18,8 +18,11 @@
 // views); a diffuse direction on the wrong side of ng has f = 0.
 #pragma once
 
+#include <algorithm>
+
 #include "math/rgb.h"
 #include "math/vec3.h"
+#include "render/shading_correction.h"
 #include "scene/material.h"
 
 namespace ps {
@@ -44,7 +47,12 @@ inline Rgb diffuse_brdf(const Material& m) { return m.albedo / kPiD; }
 // The cosine a diffuse surface weighs light arriving along wi with, seen
 // from wo: max(0, wi . ns') when wi is on wo's side of ng, else 0 (ns'
 // turned to that side). Next-event estimation multiplies f by it.
-double diffuse_cosine(const Vec3& ng, const Vec3& ns, const Vec3& wo, const Vec3& wi);
+// Inline: next-event estimation asks it at every diffuse hit.
+inline double diffuse_cosine(const Vec3& ng, const Vec3& ns, const Vec3& wo, const Vec3& wi) {
+  OrientedNormals o = orient_normals(ng, ns, wo);
+  if (!(o.ns == o.ng) && !(dot(wi, o.ng) > 0)) return 0.0;  // light from behind the surface
+  return std::max(0.0, double(dot(wi, o.ns)));
+}
 
 // Unpolarized Fresnel reflectance of a smooth dielectric interface;
 // cos_i > 0 on the side of index eta_i. Returns 1 on total internal reflection.

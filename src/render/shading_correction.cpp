@@ -5,11 +5,6 @@
 
 namespace ps {
 
-OrientedNormals orient_normals(const Vec3& ng, const Vec3& ns, const Vec3& w) {
-  Vec3 g = face_forward(ng, w);
-  return OrientedNormals{g, face_forward(ns, g)};
-}
-
 double adjoint_shading_correction(const Vec3& wo, const Vec3& wi, const Vec3& ns, const Vec3& ng) {
   double numerator = std::abs(double(dot(wo, ns))) * std::abs(double(dot(wi, ng)));
   double denominator = std::abs(double(dot(wo, ng))) * std::abs(double(dot(wi, ns)));

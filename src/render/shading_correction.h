@@ -17,7 +17,11 @@ struct OrientedNormals {
   Vec3 ng;
   Vec3 ns;
 };
-OrientedNormals orient_normals(const Vec3& ng, const Vec3& ns, const Vec3& w);
+// Inline: every diffuse hit of every eye path orients its normals twice.
+inline OrientedNormals orient_normals(const Vec3& ng, const Vec3& ns, const Vec3& w) {
+  Vec3 g = face_forward(ng, w);
+  return OrientedNormals{g, face_forward(ns, g)};
+}
 
 // Veach's adjoint correction for a photon scattered at a surface with
 // shading normals (Veach 1997, section 5.3):

@@ -33,12 +33,13 @@ void trace_eye_pass(const RenderContext& ctx, uint64_t seed, int64_t iteration, 
   pass.hit_points.reserve(pixels);
   pass.rays = 0;
   const uint64_t iteration_seed = mix_seed(seed, uint64_t(iteration));
+  const CameraRaster raster = camera_raster(ctx.camera, ctx.width, ctx.height);
   for (int y = 0; y < ctx.height; ++y) {
     for (int x = 0; x < ctx.width; ++x) {
       const uint64_t pixel = pixel_stream(x, y, ctx.width);
       Rng rng(iteration_seed, pixel);
       Real jx = rng.uniform(), jy = rng.uniform();
-      Ray ray = camera_ray(ctx.camera, ctx.width, ctx.height, Real(x) + jx, Real(y) + jy);
+      Ray ray = camera_ray(raster, Real(x) + jx, Real(y) + jy);
       Rgb beta(1.0);  // T of Eq. (7), the empty product; W_e = 1 per eye ray (Section 3.1)
       for (int bounce = 0; bounce <= max_depth; ++bounce) {
         Hit hit;
@@ -66,7 +67,7 @@ void trace_eye_pass(const RenderContext& ctx, uint64_t seed, int64_t iteration, 
           if (!(rng.uniform_double() < q)) break;
           beta = eye_path_throughput_survived(beta, q);  // Eq. (7), roulette
         }
-        ray = spawn_ray(hit, bs.wi);
+        spawn_ray(hit, bs.wi, &ray);
       }
     }
   }

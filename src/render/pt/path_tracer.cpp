@@ -91,7 +91,7 @@ Rgb path_radiance(const RenderContext& ctx, Ray ray, const PathTracerSettings& s
       if (!(rng.uniform_double() < q)) break;
       throughput *= 1.0 / q;
     }
-    ray = spawn_ray(hit, bs.wi);
+    spawn_ray(hit, bs.wi, &ray);
     ++stats->extension_rays;
   }
   return L;
@@ -110,6 +110,7 @@ Image render_path_traced(const RenderContext& ctx, const PathTracerSettings& set
     image.metadata.emplace_back("sigma_batches", std::to_string(batches_per_pixel));
   }
   Progress progress("pt", double(ctx.height), settings.quiet);
+  const CameraRaster raster = camera_raster(ctx.camera, ctx.width, ctx.height);
   for (int y = 0; y < ctx.height; ++y) {
     for (int x = 0; x < ctx.width; ++x) {
       Rng rng(settings.seed, pixel_stream(x, y, ctx.width));
@@ -117,7 +118,7 @@ Image render_path_traced(const RenderContext& ctx, const PathTracerSettings& set
       if (with_sigma) reset_batches(batches, settings.spp);
       for (int s = 0; s < settings.spp; ++s) {
         Real jx = rng.uniform(), jy = rng.uniform();
-        Ray ray = camera_ray(ctx.camera, ctx.width, ctx.height, Real(x) + jx, Real(y) + jy);
+        Ray ray = camera_ray(raster, Real(x) + jx, Real(y) + jy);
         ++stats->camera_rays;
         const Rgb L = path_radiance(ctx, ray, settings, rng, stats);
         sum += L;
