@@ -53,8 +53,14 @@ void trace_eye_pass(const RenderContext& ctx, uint64_t seed, int64_t iteration, 
           pass.hit_point_of_pixel[pixel] = int32_t(pass.hit_points.size());
           // n_g: the gather's facing test (photon_gather.h); the shading
           // cosine comes with each photon, from where it landed (photon_path.h).
-          pass.hit_points.push_back(HitPoint{hit.p, face_forward(hit.ng, wo), beta, ctx.scene.material_of[size_t(hit.triangle)],
-                                             int32_t(pixel)});
+          // Filled in place: a HitPoint made on the stack and copied was
+          // read back by loads wider than its stores (a stall per pixel).
+          HitPoint& hp = pass.hit_points.emplace_back();
+          hp.p = hit.p;
+          hp.n = face_forward(hit.ng, wo);
+          hp.beta = beta;
+          hp.material = ctx.scene.material_of[size_t(hit.triangle)];
+          hp.pixel = int32_t(pixel);
           break;
         }
         if (bounce == max_depth) break;
