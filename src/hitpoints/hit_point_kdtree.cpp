@@ -45,7 +45,12 @@ void HitPointKdTree::add_point(uint32_t j, const Vec3& p, Real r) {
     throw std::invalid_argument(!is_finite(p) ? "hit point kd-tree: hit point position is not finite"
                                               : "hit point kd-tree: radius must be finite and >= 0");
   }
-  input_.push_back({p, r, j});
+  // Filled in place: a Point made on the stack and copied was read back by
+  // a load wider than its stores (a stall per point).
+  Point& point = input_.emplace_back();
+  point.p = p;
+  point.r = r;
+  point.index = j;
 }
 
 void HitPointKdTree::finish_build() {
