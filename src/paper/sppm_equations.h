@@ -15,6 +15,7 @@
 // initial_radius, which sees the user's scene, throws InputError.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
@@ -24,26 +25,57 @@
 
 namespace ps {
 
+// The preconditions of the equations below. Inline, as the equations are:
+// the statistics update runs them once per pixel every iteration. The
+// messages are made (and thrown) in the .cpp.
+namespace sppm_checks {
+[[noreturn]] void throw_alpha_outside(double alpha, const char* equation);
+[[noreturn]] void throw_iteration_below_one(int64_t i, const char* equation);
+// alpha in (0, 1]: outside it Eq. (1) would lose photons or Eq. (2) and
+// Eq. (13) would grow the radius.
+inline void check_alpha(double alpha, const char* equation) {
+  if (!(alpha > 0 && alpha <= 1)) throw_alpha_outside(alpha, equation);
+}
+inline void check_iteration(int64_t i, const char* equation) {
+  if (i < 1) throw_iteration_below_one(i, equation);
+}
+}  // namespace sppm_checks
+
 // Eq. (1): N_{i+1}(S) = N_i(S) + alpha * M_i(x_i).
 // N_i: the shared region's accumulated photon count; M_i: photons that
 // landed within R_i(S) of this iteration's hit point x_i. M_i = 0 leaves N.
-double accumulated_photon_count(double N_i, double M_i, double alpha);
+inline double accumulated_photon_count(double N_i, double M_i, double alpha) {
+  sppm_checks::check_alpha(alpha, "Eq. (1)");
+  return N_i + alpha * M_i;  // Eq. (1)
+}
 
 // Eq. (2), the PPM rule (Hachisuka et al. 2008), read as in notes/equations.md:
 //   R_{i+1}(S) = R_i(S) * sqrt( (N_i(S) + alpha M_i) / (N_i(S) + M_i) ).
 // Degenerate: N_i = M_i = 0 is 0/0; no photon, no information: the radius
 // stays unchanged, so R_i is returned. N_i, M_i must be >= 0.
-double ppm_radius_update(double R_i, double N_i, double M_i, double alpha);
+inline double ppm_radius_update(double R_i, double N_i, double M_i, double alpha) {
+  sppm_checks::check_alpha(alpha, "Eq. (2)");
+  if (N_i < 0 || M_i < 0) throw std::invalid_argument("Eq. (2): photon counts must be >= 0");
+  double all = N_i + M_i;
+  if (all == 0) return R_i;  // 0/0: no photon ever, no information (notes/equations.md)
+  return R_i * std::sqrt((N_i + alpha * M_i) / all);  // Eq. (2)
+}
 
 // The area ratio of Eq. (13): R_{i+1}^2 / R_i^2 = (i + alpha) / (i + 1),
 // independent of the photons ("the simpler iterative way" of [11]); it is
 // also the factor Eq. (4) applies to tau under this rule. i >= 1.
-double kz_area_ratio(int64_t i, double alpha);
+inline double kz_area_ratio(int64_t i, double alpha) {
+  sppm_checks::check_alpha(alpha, "Eq. (13)");
+  sppm_checks::check_iteration(i, "Eq. (13)");
+  return (double(i) + alpha) / (double(i) + 1);  // Eq. (13), squared
+}
 
 // Eq. (13) (Section 4.3, Knaus and Zwicker 2011):
 //   R_{i+1} = R_i * sqrt( (i + alpha) / (i + 1) ), i the 1-based iteration.
 // i < 1 throws std::invalid_argument.
-double kz_radius_update(double R_i, int64_t i, double alpha);
+inline double kz_radius_update(double R_i, int64_t i, double alpha) {
+  return R_i * std::sqrt(kz_area_ratio(i, alpha));  // Eq. (13)
+}
 
 // R_n after n - 1 updates by Eq. (13) from R_1, computed without iterating:
 //   R_n = R_1 * prod_{j=1}^{n-1} sqrt((j + alpha) / (j + 1))
@@ -64,7 +96,7 @@ constexpr double kRadiusFloorFraction = 1e-6;
 // R_0 must be > 0 and finite.
 double radius_floor(double R_0);
 // max(R, floor): the radius clamped to the floor.
-double floor_radius(double R, double R_floor);
+inline double floor_radius(double R, double R_floor) { return std::max(R, R_floor); }
 
 // Eq. (3), one photon's term of the iteration flux under uniform photon
 // shooting (F(P) = 1, Section 3):
@@ -95,7 +127,11 @@ inline Rgb photon_flux_contribution(const Rgb& f_r, const Rgb& phi_p, double inv
 // Eq. (4): tau_{i+1}(S) = (tau_i(S) + phi_i) * (R_{i+1}(S) / R_i(S))^2,
 // the ratio taken before squaring (notes/equations.md). R_i > 0 is required (the
 // radius floor guarantees it); R_i <= 0 throws std::logic_error.
-Rgb shared_flux_update(const Rgb& tau_i, const Rgb& phi_i, double R_next, double R_i);
+inline Rgb shared_flux_update(const Rgb& tau_i, const Rgb& phi_i, double R_next, double R_i) {
+  if (!(R_i > 0)) throw std::logic_error("Eq. (4): R_i must be > 0 (the radius floor keeps it)");
+  double ratio = R_next / R_i;
+  return (tau_i + phi_i) * (ratio * ratio);  // Eq. (4)
+}
 
 // Standard SPPM radiance estimate (not numbered in the paper):
 //   L(S) = tau(S) / (pi R(S)^2 N_paths),
@@ -151,8 +187,20 @@ struct SppmPixelStats {
 // arrived (Knaus-Zwicker: the radius sequence is fixed in advance). Under
 // ppm, M_i = 0 leaves R unchanged (ratio N/N, or the 0/0 guard); under
 // both, M_i = 0 leaves N unchanged. Requires s.R > 0, R_floor > 0, i >= 1.
-void update_pixel_statistics(SppmPixelStats& s, double M_i, const Rgb& phi_i, FluxSum sum, RadiusRule rule,
-                             int64_t i, double alpha, double R_floor);
+inline void update_pixel_statistics(SppmPixelStats& s, double M_i, const Rgb& phi_i, FluxSum sum, RadiusRule rule,
+                                    int64_t i, double alpha, double R_floor) {
+  sppm_checks::check_iteration(i, "pixel statistics");
+  if (!(R_floor > 0)) throw std::invalid_argument("pixel statistics: R_floor must be > 0");
+  double N_next = accumulated_photon_count(s.N, M_i, alpha);  // Eq. (1)
+  double R_next = rule == RadiusRule::kz ? kz_radius_update(s.R, i, alpha)           // Eq. (13)
+                                         : ppm_radius_update(s.R, s.N, M_i, alpha);  // Eq. (2)
+  R_next = floor_radius(R_next, R_floor);
+  const bool chain = sum == FluxSum::chain;
+  s.tau_uniform = shared_flux_update(s.tau_uniform, chain ? Rgb() : phi_i, R_next, s.R);  // Eq. (4)
+  s.tau_chain = shared_flux_update(s.tau_chain, chain ? phi_i : Rgb(), R_next, s.R);      // Eq. (4)
+  s.N = N_next;
+  s.R = R_next;
+}
 
 // The flux the radiance estimate divides (sppm_radiance's tau): the UPS
 // passes' sum as it is, the chain passes' times chain_image_scale (RAPT:

@@ -27,8 +27,9 @@ EyePass trace_eye_pass(const RenderContext& ctx, uint64_t seed, int64_t iteratio
 void trace_eye_pass(const RenderContext& ctx, uint64_t seed, int64_t iteration, int max_depth, EyePass* out) {
   EyePass& pass = *out;
   const size_t pixels = size_t(ctx.width) * size_t(ctx.height);
-  pass.hit_point_of_pixel.assign(pixels, -1);
-  pass.emission.assign(pixels, Rgb());
+  // Every pixel sets its own entries below: no separate filling pass.
+  pass.hit_point_of_pixel.resize(pixels);
+  pass.emission.resize(pixels);
   pass.hit_points.clear();
   pass.hit_points.reserve(pixels);
   pass.rays = 0;
@@ -37,6 +38,8 @@ void trace_eye_pass(const RenderContext& ctx, uint64_t seed, int64_t iteration, 
   for (int y = 0; y < ctx.height; ++y) {
     for (int x = 0; x < ctx.width; ++x) {
       const uint64_t pixel = pixel_stream(x, y, ctx.width);
+      pass.hit_point_of_pixel[pixel] = -1;
+      pass.emission[pixel] = Rgb();
       Rng rng(iteration_seed, pixel);
       Real jx = rng.uniform(), jy = rng.uniform();
       Ray ray = camera_ray(raster, Real(x) + jx, Real(y) + jy);
