@@ -27,18 +27,22 @@ EyePass trace_eye_pass(const RenderContext& ctx, uint64_t seed, int64_t iteratio
 void trace_eye_pass(const RenderContext& ctx, uint64_t seed, int64_t iteration, int max_depth, EyePass* out) {
   EyePass& pass = *out;
   const size_t pixels = size_t(ctx.width) * size_t(ctx.height);
-  pass.hit_point_of_pixel.assign(pixels, -1);
-  pass.emission.assign(pixels, Rgb());
+  // Every pixel sets its own entries below: no separate filling pass.
+  pass.hit_point_of_pixel.resize(pixels);
+  pass.emission.resize(pixels);
   pass.hit_points.clear();
   pass.hit_points.reserve(pixels);
   pass.rays = 0;
   const uint64_t iteration_seed = mix_seed(seed, uint64_t(iteration));
+  const CameraRaster raster = camera_raster(ctx.camera, ctx.width, ctx.height);
   for (int y = 0; y < ctx.height; ++y) {
     for (int x = 0; x < ctx.width; ++x) {
       const uint64_t pixel = pixel_stream(x, y, ctx.width);
+      pass.hit_point_of_pixel[pixel] = -1;
+      pass.emission[pixel] = Rgb();
       Rng rng(iteration_seed, pixel);
       Real jx = rng.uniform(), jy = rng.uniform();
-      Ray ray = camera_ray(ctx.camera, ctx.width, ctx.height, Real(x) + jx, Real(y) + jy);
+      Ray ray = camera_ray(raster, Real(x) + jx, Real(y) + jy);
       Rgb beta(1.0);  // T of Eq. (7), the empty product; W_e = 1 per eye ray (Section 3.1)
       for (int bounce = 0; bounce <= max_depth; ++bounce) {
         Hit hit;
@@ -52,8 +56,14 @@ void trace_eye_pass(const RenderContext& ctx, uint64_t seed, int64_t iteration, 
           pass.hit_point_of_pixel[pixel] = int32_t(pass.hit_points.size());
           // n_g: the gather's facing test (photon_gather.h); the shading
           // cosine comes with each photon, from where it landed (photon_path.h).
-          pass.hit_points.push_back(HitPoint{hit.p, face_forward(hit.ng, wo), beta, ctx.scene.material_of[size_t(hit.triangle)],
-                                             int32_t(pixel)});
+          // Filled in place: a HitPoint made on the stack and copied was
+          // read back by loads wider than its stores (a stall per pixel).
+          HitPoint& hp = pass.hit_points.emplace_back();
+          hp.p = hit.p;
+          hp.n = face_forward(hit.ng, wo);
+          hp.beta = beta;
+          hp.material = ctx.scene.material_of[size_t(hit.triangle)];
+          hp.pixel = int32_t(pixel);
           break;
         }
         if (bounce == max_depth) break;
@@ -66,7 +76,7 @@ void trace_eye_pass(const RenderContext& ctx, uint64_t seed, int64_t iteration, 
           if (!(rng.uniform_double() < q)) break;
           beta = eye_path_throughput_survived(beta, q);  // Eq. (7), roulette
         }
-        ray = spawn_ray(hit, bs.wi);
+        spawn_ray(hit, bs.wi, &ray);
       }
     }
   }
