@@ -20,9 +20,14 @@ constexpr double kCellFactor = 1.0 + 0x1p-10;
 // At least the extent / 2^20, so an index never exceeds about 2^21.
 constexpr double kCellsPerExtent = 0x1p20;
 
-uint32_t bucket_count_for(size_t points) {
+// Twice the cells, a power of two: a cell is r_vis wide, so a pass's
+// thousands of hit points lie in far fewer cells, and a table sized by the
+// points (2^16 buckets at 160x120) spreads every query's 8 lookups over
+// 512 KB of offsets. `cells` counts the runs of one cell in hit point order,
+// at least the distinct cells.
+uint32_t bucket_count_for(size_t cells) {
   uint32_t b = 1;
-  while (b < 2 * points && b < (uint32_t(1) << 30)) b <<= 1;
+  while (b < 2 * cells && b < (uint32_t(1) << 30)) b <<= 1;
   return b;
 }
 
@@ -61,7 +66,15 @@ void MaxImportanceGrid::build(const std::vector<HitPoint>& hit_points, const std
   cell_ = std::max(2 * reach_ * kCellFactor, extent / kCellsPerExtent);
   inv_cell_ = 1.0 / cell_;  // cell_ >= 2^-60 > 0
 
-  const uint32_t buckets = bucket_count_for(hit_points.size());
+  size_t cell_runs = 0;
+  int64_t last[3] = {0, 0, 0};
+  for (size_t j = 0; j < hit_points.size(); ++j) {
+    const Vec3& p = hit_points[j].p;
+    const int64_t c[3] = {cell_index(p.x, 0), cell_index(p.y, 1), cell_index(p.z, 2)};
+    cell_runs += j == 0 || c[0] != last[0] || c[1] != last[1] || c[2] != last[2];
+    last[0] = c[0], last[1] = c[1], last[2] = c[2];
+  }
+  const uint32_t buckets = bucket_count_for(cell_runs);
   bucket_mask_ = buckets - 1;
   bucket_start_.assign(size_t(buckets) + 1, 0);
   point_bucket_.resize(hit_points.size());
