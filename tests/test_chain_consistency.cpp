@@ -39,11 +39,14 @@ double sppm_mean(const RenderContext& ctx, const SppmSettings& s, int iterations
 // has fallen with R^2. A running share averages the early passes' larger
 // shares into every pass. UPS and RAPT of one seed trace the same eye
 // passes, so their ratio is far less noisy than either mean. Measured over
-// seeds 1-8 (image mean over pixels and channels): per-pass RAPT / UPS
-// 0.9934 0.9989 1.0005 1.0037 0.9918 0.9969 0.9964 0.9968 (mean 0.9973, sd
-// 0.0038); running / UPS 1.1910 1.1849 1.1913 1.1933 1.1715 1.1808 1.1885
-// 1.1825 (mean 1.185, sd 0.007). Bounds: 1 +/- 0.015 (the mean's offset
-// plus 3 sd) and above 1.10 (12 sd below the running share's mean).
+// seeds 1-24 with the chain's numbers made when read (image mean over
+// pixels and channels): per-pass RAPT / UPS 0.9802 0.9999 0.9975 1.0055
+// 0.9950 0.9945 0.9959 0.9947 1.0013 1.0018 1.0041 0.9968 0.9906 0.9927
+// 0.9980 0.9948 0.9933 0.9928 0.9922 0.9865 1.0020 0.9977 1.0061 1.0015
+// (mean 0.9965, sd 0.0060; seeds 1-8 of the chain before, mean 0.9973, sd
+// 0.0038); running / UPS, seeds 1-8, 1.1758 1.1822 1.1959 1.1925 1.1782
+// 1.1776 1.1913 1.1802 (mean 1.184). Bounds: 1 +/- 0.022 (the mean's
+// offset plus 3 sd) and above 1.10 (12 sd below the running share's mean).
 TEST(ChainConsistency, RaptPerPassShareAgreesWithUpsWhileTheRadiiShrink) {
   RenderContext ctx = testing::cornell().ctx;
   ctx.width = ctx.height = 8;
@@ -61,7 +64,7 @@ TEST(ChainConsistency, RaptPerPassShareAgreesWithUpsWhileTheRadiiShrink) {
   s.metropolis.rapt_share = RaptShare::running;
   const double running = sppm_mean(ctx, s, iterations) / ups;
   std::printf("[rapt share] per pass / ups %.4f, running / ups %.4f\n", pass, running);
-  EXPECT_NEAR(pass, 1.0, 0.015);
+  EXPECT_NEAR(pass, 1.0, 0.022);
   EXPECT_GT(running, 1.10);
 }
 

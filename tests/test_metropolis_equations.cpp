@@ -5,10 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
+#include "math/real.h"
+#include "math/rng.h"
 #include "metropolis/normalization.h"
 
 namespace ps {
@@ -165,6 +169,36 @@ TEST(MetropolisEquations, MutationOffsetRejectsBadArguments) {
   EXPECT_THROW(mutation_offset(-0.1, 1), std::invalid_argument);
   EXPECT_THROW(mutation_offset(kNaN, 1), std::invalid_argument);
   for (double d : {0.0, -1.0, kNaN, kInf}) EXPECT_THROW(mutation_offset(0.5, d), std::invalid_argument);
+}
+
+// The chain's float form of the offset: xi^(1/d + 1) with the exponent
+// rounded to float and powf. The exponent's rounding (relative 2^-24) moves
+// ln s by |ln s| 2^-24, powf adds about an ulp: within s (|ln s| 2^-23 +
+// 2^-21) of the double formula wherever s is a normal float, and below
+// 1e-30 where the formula is (so a float coordinate cannot tell).
+TEST(MetropolisEquations, MutationOffsetInFloatFollowsTheFormula) {
+  Rng rng(12);
+  for (double d : {kMinMutationSize, 0.01, 0.118, 1.0, 10.0, kMaxMutationSize}) {
+    const float exponent = mutation_exponent_in_float(d);
+    EXPECT_EQ(exponent, float(1.0 / d + 1.0));
+    double worst = 0;
+    for (int i = 0; i < 200000; ++i) {
+      const float xi = i < 2 ? float(i) * next_down(Real(1)) : rng.uniform();
+      const double s = mutation_offset_in_float(xi, exponent), exact = mutation_offset(double(xi), d);
+      ASSERT_TRUE(s >= 0 && s < 1) << "xi " << xi << " d " << d;
+      if (exact < 1e-30) {
+        ASSERT_LT(s, 1e-30) << "xi " << xi << " d " << d;
+        continue;
+      }
+      const double bound = exact * (std::abs(std::log(exact)) * 0x1p-23 + 0x1p-21);
+      worst = std::max(worst, std::abs(s - exact) / bound);
+      ASSERT_LE(std::abs(s - exact), bound) << "xi " << xi << " d " << d << " s " << s << " exact " << exact;
+    }
+    std::printf("[mutation offset in float] d %g: largest error %.2f of the bound\n", d, worst);
+  }
+  EXPECT_EQ(mutation_offset_in_float(0.0f, mutation_exponent_in_float(1.0)), 0.0f);
+  EXPECT_EQ(mutation_offset_in_float(0.5f, mutation_exponent_in_float(1.0)), 0.25f);
+  for (double d : {0.0, -1.0, kNaN, kInf}) EXPECT_THROW(mutation_exponent_in_float(d), std::invalid_argument);
 }
 
 // The adaptation d <- d + (A - 0.234) / m

@@ -151,11 +151,29 @@ TEST(Mutation, DocumentedDrawOrder) {
   const double d = 0.7;
   mutate_primary_sample(rng, d, u, out, 3);
   for (int j = 0; j < 3; ++j) {
-    bool positive = replay.uniform() < Real(0.5);
-    double xi = replay.uniform_double();
-    EXPECT_EQ(out[j], mutate_coordinate(u[j], positive, mutation_offset(xi, d)));
+    const MutationDraw draw = mutation_draw(replay.next_u32());
+    EXPECT_EQ(out[j], mutate_coordinate(u[j], draw.positive,
+                                        mutation_offset_in_float(draw.xi, mutation_exponent_in_float(d))));
   }
-  EXPECT_EQ(rng.next_u32(), replay.next_u32());  // exactly 3 draws per coordinate
+  EXPECT_EQ(rng.next_u32(), replay.next_u32());  // exactly 1 draw per coordinate
+}
+
+// One 32-bit draw: the sign from its lowest bit, xi from its top 24 bits
+// (the float rng.uniform() makes of the same draw).
+TEST(Mutation, OneDrawGivesTheSignAndXi) {
+  Rng a(77), b(77);
+  int positive = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const uint32_t bits = a.next_u32();
+    const MutationDraw draw = mutation_draw(bits);
+    EXPECT_EQ(draw.xi, b.uniform());
+    EXPECT_EQ(draw.positive, (bits & 1u) == 1u);
+    positive += draw.positive;
+  }
+  EXPECT_GT(positive, 430);  // 500 expected, sd 16
+  EXPECT_LT(positive, 570);
+  EXPECT_EQ(mutation_draw(0xffffffffu).xi, next_down(Real(1)));
+  EXPECT_EQ(mutation_draw(0xffu).xi, Real(0));
 }
 
 // The chain's mutation of a prefix: the prefix as above, every number after
@@ -167,12 +185,12 @@ TEST(Mutation, PrefixMutatedAndTheRestDrawnFresh) {
   const double d = 0.3;
   mutate_prefix_and_resample_rest(rng, d, u, out, 2, 5);
   for (int j = 0; j < 2; ++j) {
-    bool positive = replay.uniform() < Real(0.5);
-    double xi = replay.uniform_double();
-    EXPECT_EQ(out[j], mutate_coordinate(u[j], positive, mutation_offset(xi, d)));
+    const MutationDraw draw = mutation_draw(replay.next_u32());
+    EXPECT_EQ(out[j], mutate_coordinate(u[j], draw.positive,
+                                        mutation_offset_in_float(draw.xi, mutation_exponent_in_float(d))));
   }
   for (int j = 2; j < 5; ++j) EXPECT_EQ(out[j], replay.uniform());
-  EXPECT_EQ(rng.next_u32(), replay.next_u32());  // 3 draws per prefix number, 1 after
+  EXPECT_EQ(rng.next_u32(), replay.next_u32());  // 1 draw per number, prefix or not
   // The whole vector as prefix is mutate_primary_sample; an empty prefix a fresh uniform vector.
   Rng a(44), b(44);
   Real all_a[5], all_b[5];

@@ -6,6 +6,7 @@
 // bounces, paths ended by a miss, by roulette and by max_depth).
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,52 @@ TEST(PhotonPathPrefix, NumbersBeyondThePrefixChangeNeitherPathNorPrefix) {
   }
   PhotonPath none;
   EXPECT_EQ(photon_path_numbers_read(none, 0), 0);
+}
+
+// The chain makes a candidate's numbers as its trace asks for them
+// (metropolis/candidate_numbers.h): the trace asks for [0, 5), then for
+// [5 + 4k, 9 + 4k) in order, never past photon_path_numbers_read, and reads
+// nothing it did not ask for (NaN after it changes nothing).
+struct RecordingSource final : PrimarySampleSource {
+  const Real* u = nullptr;
+  int next = 0;
+  bool in_order = true;
+  const Real* block(int first, int count) override {
+    in_order = in_order && first == next && count == (first == 0 ? 5 : 4);
+    next = first + count;
+    return u + first;
+  }
+};
+
+TEST(PhotonPathPrefix, TraceAsksForItsBlocksInOrderAndReadsNothingElse) {
+  for (const char* name : {"door", "darkroom", "cornell"}) {
+    Scene scene = read_gltf(testing::source_path(std::string("scenes/") + name + ".gltf"));
+    Bvh bvh(scene.triangles, scene.degenerate);
+    EmitterTable emitters = build_emitter_table(scene);
+    RenderContext ctx{scene, bvh, emitters, scene.cameras[0], 8, 8};
+    Rng rng(19);
+    for (int max_depth : {1, 2, 8}) {
+      const size_t D = size_t(photon_path_dimension(max_depth));
+      int fewer = 0;
+      for (int i = 0; i < 1000; ++i) {
+        std::vector<Real> u(D);
+        for (Real& v : u) v = rng.uniform();
+        RecordingSource source;
+        source.u = u.data();
+        PhotonPath path, from_array;
+        trace_photon_path(ctx, source, max_depth, &path);
+        ASSERT_TRUE(source.in_order) << name;
+        ASSERT_LE(source.next, photon_path_numbers_read(path, max_depth)) << name;
+        fewer += source.next < photon_path_numbers_read(path, max_depth);
+        for (size_t j = size_t(source.next); j < D; ++j) u[j] = std::numeric_limits<Real>::quiet_NaN();
+        trace_photon_path(ctx, u.data(), max_depth, &from_array);
+        ASSERT_TRUE(same_path(path, from_array)) << name << " max_depth " << max_depth << " path " << i;
+      }
+      // A path ended by a miss asks for less (the Cornell box is open; the
+      // Door's and the Dark Room's paths end by roulette or max_depth).
+      if (max_depth > 1 && std::string(name) == "cornell") EXPECT_GT(fewer, 0) << name;
+    }
+  }
 }
 
 }  // namespace

@@ -350,7 +350,9 @@ TEST(ReplicaExchangeChain, PaperExchangeMatchesItsDerivedStationaryLaw) {
                 against_F.value, against_F.total_variation);
     EXPECT_LT(against_pi.value, chi_square_999(against_pi.dof)) << c.name;
     EXPECT_GT(against_F.value, 10 * chi_square_999(against_F.dof)) << c.name;
-    EXPECT_GT(h.counters.mutations, h.counters.steps / 5) << c.name;  // K did take part
+    // K did take part: on the ramp with gap 1 - p = 0.2 of the steps mutate,
+    // so the bound sits below that mean (steps / 5 was the mean itself).
+    EXPECT_GT(h.counters.mutations, h.counters.steps / 6) << c.name;
     double upper = 0, all = 0, upper_pi = 0, upper_F = 0, all_F = 0;
     for (int b = 0; b < kBinsPerAxis; ++b) {
       all += h.counts[b];
@@ -375,10 +377,10 @@ TEST(ReplicaExchangeChain, PaperExchangeMatchesItsDerivedStationaryLaw) {
 // (a stale number, conditioned on the refused proposals that read it) is
 // not F-invariant (measured with that variant: chi-square 250 against the
 // 0.999 quantile 24.3, TV distance 0.035 against 0.004).
-double short_or_long(ToyPath& p) {
-  double x = p.u[0], y = p.u[1];
-  p.used = x < 0.5 ? 1 : 2;
+double short_or_long(CandidateNumbers& u) {
+  double x = u.read(0, 1)[0];
   if (x < 0.5) return x >= 0.4 ? ramp(x) : 0;
+  double y = u.read(1, 1)[0];  // made only now: a short path never reads it
   return x < 0.6 && y < 0.3 ? 4 * ramp(y) : 0;
 }
 
@@ -394,9 +396,9 @@ TEST(ReplicaExchangeChain, MutationDrawsTheNumbersAfterThePrefixFresh) {
   ReplicaExchangeChain<ToyPath> chain(3, ExchangeRule::mh);
   Rng rng(601);
   size_t short_prefixes = 0, long_prefixes = 0;
-  auto eval = [&](ToyPath& p) {
-    p.F = short_or_long(p);
-    (p.used == 1 ? short_prefixes : long_prefixes) += 1;
+  auto eval = [&](ToyPath& p, CandidateNumbers& u) {
+    p.F = short_or_long(u);
+    (u.read() == 1 ? short_prefixes : long_prefixes) += 1;
   };
   auto ignore = [](const ToyPath&) {};
   ASSERT_TRUE(chain.initialize(rng, eval, 1000));
@@ -424,34 +426,75 @@ TEST(ReplicaExchangeChain, MutationDrawsTheNumbersAfterThePrefixFresh) {
   EXPECT_GT(long_prefixes, 1000u);
 }
 
-// The mutation reads the state's used: 3 draws for each number of the
-// prefix, 1 for each after it (replica_exchange_chain.h, draw order).
-TEST(ReplicaExchangeChain, MutationDrawsFollowTheStatesPrefix) {
-  ReplicaExchangeChain<ToyPath> chain(6, ExchangeRule::mh);
+// The proposal's numbers are made as its evaluation reads them: a number
+// below the state's prefix is the state's moved (one draw), one from the
+// prefix on is fresh (one draw), one never read is never made. The target
+// reads u[0] and, when u[0] >= 0.3, u[1] (D = 6): a short state's prefix is
+// 1, so a long proposal from it reads a fresh u[1]; a long state's u[1] is
+// moved; u[2..5] are never read.
+TEST(ReplicaExchangeChain, ProposalMakesOnlyTheNumbersItReads) {
+  const size_t D = 6;
+  ReplicaExchangeChain<ToyPath> chain(D, ExchangeRule::mh);
   Rng rng(8);
-  auto eval = [](ToyPath& p) {
-    p.used = 2;
-    p.F = p.u[0] < 0.5 ? 1.0 : 0.0;
+  auto eval = [](ToyPath& p, CandidateNumbers& u) {
+    const double x = u.read(0, 1)[0];
+    p.F = x < 0.3 ? 1.0 : (u.read(1, 1)[0] < 0.5 ? 2.0 : 0.0);
   };
   ASSERT_TRUE(chain.initialize(rng, eval, 100));
-  for (int step = 0; step < 50; ++step) {
+  int fresh_second = 0, moved_second = 0, short_proposals = 0;
+  for (int step = 0; step < 400; ++step) {
     Rng before = rng;
-    ToyPath state = chain.current();
+    const ToyPath state = chain.current();
     const double d = chain.mutation_size();
+    const ChainCounters counters = chain.counters();
     chain.step(rng, eval, [](const ToyPath&) {});
+    const ToyPath& after = chain.current();
+    ASSERT_EQ(after.used, after.u[0] < 0.3 ? 1u : 2u) << "step " << step;
     Rng replay = before;
-    Real y[6];
+    Real y[D];
     for (Real& v : y) v = replay.uniform();
-    if (y[0] < 0.5) {  // an exchange: one draw for its acceptance
+    if (chain.counters().mutations == counters.mutations) {  // an exchange: one draw for its acceptance
       replay.uniform_double();
     } else {
-      Real proposal[6];
-      mutate_prefix_and_resample_rest(replay, d, state.u.data(), proposal, 2, 6);
+      Real proposal[D];
+      mutate_prefix_and_resample_rest(replay, d, state.u.data(), proposal, 1, 1);
+      if (proposal[0] >= Real(0.3)) {
+        mutate_prefix_and_resample_rest(replay, d, state.u.data() + 1, proposal + 1, state.used >= 2 ? 1 : 0, 1);
+        (state.used >= 2 ? moved_second : fresh_second) += 1;
+      } else {
+        ++short_proposals;
+      }
       replay.uniform_double();
+      if (chain.counters().mutations_accepted > counters.mutations_accepted) {
+        ASSERT_EQ(after.u[0], proposal[0]) << "step " << step;
+        if (after.used == 2) {
+          ASSERT_EQ(after.u[1], proposal[1]) << "step " << step;
+        }
+      }
     }
     ASSERT_EQ(rng.next_u32(), replay.next_u32()) << "step " << step;
     rng = replay;
   }
+  EXPECT_GT(fresh_second, 10);
+  EXPECT_GT(moved_second, 10);
+  EXPECT_GT(short_proposals, 10);
+}
+
+// Re-evaluating the state against new hit points re-judges the path it
+// read: its prefix stays, whatever the re-evaluation reads again.
+TEST(ReplicaExchangeChain, ReevaluationKeepsTheStatesPrefix) {
+  ReplicaExchangeChain<ToyPath> chain(6, ExchangeRule::mh);
+  Rng rng(9);
+  auto eval = [](ToyPath& p, CandidateNumbers& u) { p.F = u.read(0, 2)[1] < 0.5 ? 1.0 : 0.0; };
+  ASSERT_TRUE(chain.initialize(rng, eval, 100));
+  for (int i = 0; i < 20; ++i) chain.step(rng, eval, [](const ToyPath&) {});
+  ASSERT_EQ(chain.current().used, 2u);
+  chain.reevaluate_current([](ToyPath& p, CandidateNumbers&) { p.F = 0.5; });
+  EXPECT_EQ(chain.current().used, 2u);
+  EXPECT_EQ(chain.current().F, 0.5);
+  // Reading past what the state read is a logic error: those numbers are stale.
+  EXPECT_THROW(chain.reevaluate_current([](ToyPath& p, CandidateNumbers& u) { p.F = u.read(0, 3)[2]; }),
+               std::logic_error);
 }
 
 // Initialization
@@ -646,8 +689,9 @@ TEST(ReplicaExchangeChain, CountersAddUp) {
 }
 
 // The documented draw order: D uniform() for y; then for a visible y one
-// uniform_double() (mh) or none (paper); for an invisible y 3 D 32-bit
-// draws of the mutation and one uniform_double().
+// uniform_double() (mh) or none (paper); for an invisible y one 32-bit
+// draw per number the proposal reads (here all D: an eval of the path
+// alone) and one uniform_double().
 TEST(ReplicaExchangeChain, DocumentedDrawOrder) {
   const uint64_t D = 3;
   for (ExchangeRule rule : {ExchangeRule::paper, ExchangeRule::mh}) {
@@ -664,7 +708,7 @@ TEST(ReplicaExchangeChain, DocumentedDrawOrder) {
       if (exchanged)
         draws += rule == ExchangeRule::mh ? 2 : 0;
       else
-        draws += 3 * D + 2;
+        draws += D + 2;
       for (uint64_t k = 0; k < draws; ++k) expected.next_u32();
       Rng actual = rng;
       ASSERT_EQ(actual.next_u32(), expected.next_u32()) << "step " << i;

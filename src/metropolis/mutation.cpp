@@ -1,6 +1,5 @@
 #include "metropolis/mutation.h"
 
-#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -8,9 +7,11 @@
 
 namespace ps {
 
-Real wrap_to_unit_interval(double v) {
-  if (!(v > -1 && v < 2))
-    throw std::invalid_argument("mutation: " + std::to_string(v) + " is outside (-1, 2)");
+namespace {
+
+// The wrap of v in (-1, 2), unchecked: a mutation's loop knows u and the
+// offset lie in [0, 1), which keeps v there.
+Real wrapped(double v) {
   if (v >= 1) v -= 1;
   if (v < 0) v += 1;  // may give exactly 1.0 for v = -tiny: handled below
   Real r = Real(v);
@@ -19,24 +20,34 @@ Real wrap_to_unit_interval(double v) {
   return r < Real(1) ? r : Real(0);
 }
 
-Real mutate_coordinate(Real u, bool positive, double offset) {
+void require_unit_coordinate(Real u) {
   if (!(u >= 0 && u < 1))
-    throw std::invalid_argument("mutation: coordinate " + std::to_string(u) +
-                                " is outside [0, 1)");
+    throw std::invalid_argument("mutation: coordinate " + std::to_string(u) + " is outside [0, 1)");
+}
+
+}  // namespace
+
+Real wrap_to_unit_interval(double v) {
+  if (!(v > -1 && v < 2))
+    throw std::invalid_argument("mutation: " + std::to_string(v) + " is outside (-1, 2)");
+  return wrapped(v);
+}
+
+Real mutate_coordinate(Real u, bool positive, double offset) {
+  require_unit_coordinate(u);
   if (!(offset >= 0 && offset < 1))
     throw std::invalid_argument("mutation: offset " + std::to_string(offset) +
                                 " is outside [0, 1)");
-  return wrap_to_unit_interval(positive ? double(u) + offset : double(u) - offset);
+  return wrapped(positive ? double(u) + offset : double(u) - offset);
 }
 
 void mutate_primary_sample(Rng& rng, double d, const Real* u, Real* u_out, size_t n) {
-  if (!(d > 0) || !std::isfinite(d))
-    throw std::invalid_argument("mutation: size d must be finite and > 0, got " +
-                                std::to_string(d));
+  const float exponent = mutation_exponent_in_float(d);  // checks d
   for (size_t j = 0; j < n; ++j) {
-    bool positive = rng.uniform() < Real(0.5);
-    double xi = rng.uniform_double();
-    u_out[j] = mutate_coordinate(u[j], positive, mutation_offset(xi, d));
+    require_unit_coordinate(u[j]);
+    const MutationDraw draw = mutation_draw(rng.next_u32());
+    const double offset = mutation_offset_in_float(draw.xi, exponent);  // in [0, 1)
+    u_out[j] = wrapped(draw.positive ? double(u[j]) + offset : double(u[j]) - offset);
   }
 }
 

@@ -6,12 +6,18 @@
 // the torus [0,1) has a law that does not depend on u and is symmetric under
 // t -> -t, so T(u -> u') = T(u' -> u) and T cancels in Eq. (12).
 //
+// One 32-bit draw per coordinate gives the sign (its lowest bit) and xi
+// (its top 24 bits, rng.uniform()'s float of them), and the offset is
+// computed in float (paper/metropolis_equations.h,
+// mutation_offset_in_float): the law of xi^(1/d + 1) to float precision,
+// a third of the draws and half the time of xi in double and pow (issue 13).
 // Real is float: the sum is formed in double and rounded once. A value that
 // rounds to 1.0 is the point 1 = 0 of the torus and is stored as 0, so a
 // coordinate is always in [0, 1) and never NaN (for u in [0,1) and valid d).
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 #include "math/real.h"
 #include "math/rng.h"
@@ -26,20 +32,29 @@ Real wrap_to_unit_interval(double v);
 // u must lie in [0, 1) and offset in [0, 1) (std::invalid_argument).
 Real mutate_coordinate(Real u, bool positive, double offset);
 
+// A coordinate's sign and xi from one 32-bit draw b: positive when b's
+// lowest bit is 1, xi = (b >> 8) 2^-24 (the float rng.uniform() makes of
+// b). The two use disjoint bits of b: independent, each uniform.
+struct MutationDraw {
+  bool positive;
+  float xi;
+};
+inline MutationDraw mutation_draw(uint32_t b) { return MutationDraw{(b & 1u) != 0, float(b >> 8) * 0x1p-24f}; }
+
 // Writes the mutation of the n numbers u[0..n-1] into u_out[0..n-1] (u_out
 // may equal u). d must be finite and > 0 (std::invalid_argument).
-// Order of random draws, per coordinate j = 0, 1, ..., n-1:
-//   1. rng.uniform() < 0.5 -> sign +, else -     (one 32-bit draw)
-//   2. xi = rng.uniform_double()                  (two 32-bit draws)
-// so a mutation consumes exactly 3 n 32-bit numbers.
+// Random draws: per coordinate j = 0, 1, ..., n-1 one rng.next_u32(), read
+// by mutation_draw; the offset is mutation_offset_in_float(xi,
+// mutation_exponent_in_float(d)). So a mutation consumes exactly n 32-bit
+// numbers.
 void mutate_primary_sample(Rng& rng, double d, const Real* u, Real* u_out, size_t n);
 
 // The chain's mutation when F reads only a prefix of u (metropolis/
 // replica_exchange_chain.h, notes/metropolis.md, "Coordinates no path
 // reads"): u[0..used-1] mutated as above, u_out[used..n-1] drawn fresh,
 // u_out[j] = rng.uniform(). Draws: those of mutate_primary_sample(rng, d,
-// u, u_out, used), then one 32-bit draw per j = used, ..., n-1, so
-// 3 used + (n - used) in all. used <= n (else std::invalid_argument).
+// u, u_out, used), then one 32-bit draw per j = used, ..., n-1, so n in
+// all. used <= n (else std::invalid_argument).
 void mutate_prefix_and_resample_rest(Rng& rng, double d, const Real* u, Real* u_out, size_t used, size_t n);
 
 }  // namespace ps

@@ -6,25 +6,27 @@
 // invisible. Readings: notes/equations.md, "Replica exchange".
 //
 // Path is the caller's type with at least
-//   std::vector<Real> u;   // the D primary sample numbers
+//   std::vector<Real> u;   // the D primary sample numbers (after used: stale, never read)
 //   double F;              // F >= 0, the UNNORMALIZED target (M * U, or RAPT's 0/1 V)
-//   size_t used;           // how many leading numbers u[0..used-1] F reads
+//   size_t used;           // how many leading numbers u[0..used-1] F read (set by the chain)
 // plus any data the evaluation caches (e.g. the photon deposits), which
 // travels with the path when states are swapped. The chain owns three Paths
 // (current, uniform candidate, mutation proposal) and only swaps them, so a
 // step allocates nothing once the caller's data has reached its capacity.
 //
-// eval(Path& p) computes p.F (and the caller's data) from p.u; it must not
-// resize p.u, and F must be finite and >= 0 (else std::invalid_argument).
-// eval may set p.used <= D (else std::invalid_argument); the chain's paths
-// start with used = D, which is always right. A smaller used must be a
-// prefix that decides itself: F depends on u[0..used-1] only, and changing
-// any of u[used..D-1] changes neither F nor used (a photon path reads its
-// numbers in order and stops; photon_path.h). Then under the target the
-// numbers after the prefix are independent and uniform, and the mutation
-// draws them fresh instead of moving them (notes/metropolis.md,
-// "Coordinates no path reads", for why this keeps F and leaving them
-// unmoved would not).
+// eval(Path& p, CandidateNumbers& u) computes p.F (and the caller's data)
+// from the numbers it reads through u.read (candidate_numbers.h); the chain
+// then sets p.used to the prefix read, u.read(). F must be finite and >= 0
+// (else std::invalid_argument), and eval must not resize p.u. What eval
+// reads must decide itself: F depends on the numbers read only, and which
+// are read depends on them only (a photon path reads its numbers in order
+// and stops; photon_path.h). Then under the target the numbers after the
+// prefix are independent and uniform: a mutation's proposal gets fresh
+// ones there, and makes a number only when its evaluation reads it
+// (notes/metropolis.md, "Coordinates no path reads" and "Numbers made when
+// read", for why this keeps F and leaving them unmoved would not). An
+// eval(Path& p) that takes the path alone reads all D numbers (used = D).
+// The chain's paths start with used = D.
 //
 // One step (Section 4.4's loop body):
 //   y := uniform path; eval(y); on_uniform(y)
@@ -57,13 +59,13 @@
 //                 y visible:   mh: one rng.uniform_double() (the acceptance
 //                              test eps < a, drawn even when a = 1);
 //                              paper: none;
-//                 y invisible: the mutation's 3 used + (D - used) 32-bit
-//                              draws, used the current state's (mutation.h,
-//                              mutate_prefix_and_resample_rest: per
-//                              coordinate of the prefix a sign uniform()
-//                              then xi uniform_double(), then one uniform()
-//                              per coordinate after it), then one
-//                              uniform_double() for eps < a.
+//                 y invisible: one draw per number the proposal's
+//                              evaluation reads, made in index order as it
+//                              reads (candidate_numbers.h): below the
+//                              current state's used one next_u32() (sign
+//                              and xi, mutation.h), from it on one
+//                              uniform(); then one uniform_double() for
+//                              eps < a.
 //   initialize(): per candidate D x rng.uniform(); with resample_count > 1,
 //                 one more uniform_double() after each candidate with F > 0.
 #pragma once
@@ -73,12 +75,13 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
 #include "math/real.h"
 #include "math/rng.h"
-#include "metropolis/mutation.h"
+#include "metropolis/candidate_numbers.h"
 #include "metropolis/mutation_adaptation.h"
 #include "paper/metropolis_equations.h"
 
@@ -193,9 +196,9 @@ class ReplicaExchangeChain {
     ++counters_.mutations;
     // The numbers after the state's prefix are fresh uniform ones: under the
     // target they are independent of everything (notes/metropolis.md).
-    mutate_prefix_and_resample_rest(rng, adaptation_.d(), current_.u.data(), proposal_.u.data(),
-                                    current_.used, dimension_);
-    evaluate(eval, proposal_);
+    evaluate(eval, proposal_,
+             CandidateNumbers::mutation(rng, adaptation_.d(), current_.u.data(), current_.used,
+                                        proposal_.u.data(), dimension_));
     bool accepted =
         rng.uniform_double() < acceptance_probability(current_.F, proposal_.F);  // Eq. (12)
     if (accepted) {
@@ -217,7 +220,9 @@ class ReplicaExchangeChain {
   template <class Eval>
   void reevaluate_current(Eval&& eval) {
     require_initialized("reevaluate_current");
-    evaluate(eval, current_);
+    const size_t used = current_.used;
+    evaluate(eval, current_, CandidateNumbers::made(current_.u.data(), used, dimension_));
+    current_.used = used;  // the same numbers decide the same prefix, whatever eval read again
   }
 
   const Path& current() const { return current_; }
@@ -240,13 +245,16 @@ class ReplicaExchangeChain {
   }
 
   template <class Eval>
-  void evaluate(Eval& eval, Path& p) {
-    eval(p);
+  void evaluate(Eval& eval, Path& p, CandidateNumbers numbers) {
+    if constexpr (std::is_invocable_v<Eval&, Path&, CandidateNumbers&>) {
+      eval(p, numbers);
+    } else {
+      numbers.read(0, dimension_);
+      eval(p);
+    }
     if (p.u.size() != dimension_)
       throw std::invalid_argument("replica exchange chain: eval resized the path's u");
-    if (p.used > dimension_)
-      throw std::invalid_argument("replica exchange chain: eval gave used = " + std::to_string(p.used) +
-                                  " > D = " + std::to_string(dimension_));
+    p.used = numbers.read();
     if (!(p.F >= 0) || !std::isfinite(p.F))
       throw std::invalid_argument("replica exchange chain: eval gave F = " +
                                   std::to_string(p.F) + ", must be finite and >= 0");
@@ -255,7 +263,7 @@ class ReplicaExchangeChain {
   template <class Eval>
   void draw_uniform_candidate(Rng& rng, Eval& eval) {
     for (Real& v : uniform_.u) v = rng.uniform();
-    evaluate(eval, uniform_);
+    evaluate(eval, uniform_, CandidateNumbers::made(uniform_.u.data(), dimension_, dimension_));
   }
 
   bool accept_exchange(Rng& rng) {

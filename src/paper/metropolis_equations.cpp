@@ -15,6 +15,14 @@ void check_target_value(double F, const char* which) {
                                 " must be finite and >= 0, got " + std::to_string(F));
 }
 
+// The mutation's exponent 1/d + 1, d finite and > 0.
+double checked_exponent(double d) {
+  if (!(d > 0) || !std::isfinite(d))
+    throw std::invalid_argument("mutation: size d must be finite and > 0, got " +
+                                std::to_string(d));
+  return 1.0 / d + 1.0;
+}
+
 }  // namespace
 
 double acceptance_probability(double F_current, double F_proposed) {
@@ -38,12 +46,11 @@ double normalization_factor(double sum_of_MU, uint64_t n) {
 double mutation_offset(double xi, double d) {
   if (!(xi >= 0 && xi < 1))
     throw std::invalid_argument("mutation: xi must lie in [0, 1), got " + std::to_string(xi));
-  if (!(d > 0) || !std::isfinite(d))
-    throw std::invalid_argument("mutation: size d must be finite and > 0, got " +
-                                std::to_string(d));
   // xi < 1 and an exponent > 1 keep s < 1; xi = 0 gives 0, never NaN.
-  return std::pow(xi, 1.0 / d + 1.0);
+  return std::pow(xi, checked_exponent(d));
 }
+
+float mutation_exponent_in_float(double d) { return float(checked_exponent(d)); }
 
 double adapted_mutation_size(double d, uint64_t accepted, uint64_t m) {
   if (m == 0) throw std::invalid_argument("mutation adaptation: m = 0 mutations");

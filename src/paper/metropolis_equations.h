@@ -12,6 +12,7 @@
 // error and throws std::invalid_argument, so the tests can see it.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 namespace ps {
@@ -48,6 +49,17 @@ double normalization_factor(double sum_of_MU, uint64_t n);
 // once wrapped), d -> 0 gives s -> 0 (tiny steps).
 // xi outside [0, 1) or d not finite and > 0 throws std::invalid_argument.
 double mutation_offset(double xi, double d);
+
+// The offset as the chain computes it, in float: the exponent 1/d + 1
+// (d checked) once per mutation, rounded to float, then xi^exponent by
+// powf for each coordinate (xi in [0, 1) is the caller's). It has
+// mutation_offset's law up to float rounding (relative error about 1e-6 in
+// s: the exponent's rounding times |log s|, and powf's), and a coordinate
+// is a float; powf costs half of pow (issue 13). The proposal stays
+// symmetric whatever the offset's law: its sign is + or - with probability
+// 1/2 and its size does not depend on u.
+float mutation_exponent_in_float(double d);
+inline float mutation_offset_in_float(float xi, float exponent) { return std::pow(xi, exponent); }
 
 // The adaptation of d (notes/equations.md, "Adaptation of the mutation size"):
 // d starts at 1 and after each mutation becomes

@@ -17,6 +17,13 @@ namespace {
 constexpr uint64_t kChainStreamTag = 0x636861696eULL;  // "chain"
 constexpr uint64_t kRaptShareStride = 16;
 
+// The chain's candidate numbers as the photon trace reads them.
+struct ChainNumbers final : PrimarySampleSource {
+  CandidateNumbers& numbers;
+  explicit ChainNumbers(CandidateNumbers& n) : numbers(n) {}
+  const Real* block(int first, int count) override { return numbers.read(size_t(first), size_t(count)); }
+};
+
 // Moves that replaced the chain's state: while it stays, the state does.
 uint64_t accepted_moves(const ChainCounters& c) { return c.exchanges_accepted + c.mutations_accepted; }
 
@@ -80,9 +87,9 @@ ChainPassRecord MetropolisShooter::run_pass(int64_t iteration, int64_t steps, co
   record_.iteration = iteration;
   if (method_ == PhotonShooting::ours) grid_.build(hit_points, m_of_pixel_, r_vis);
   PassView view{hit_points, tree, r_vis, grid_};
-  auto trace_and_evaluate = [&](ChainPath& p) {
-    trace_photon_path(ctx_, p.u.data(), max_depth_, &p.path);
-    p.used = size_t(photon_path_numbers_read(p.path, max_depth_));
+  auto trace_and_evaluate = [&](ChainPath& p, CandidateNumbers& numbers) {
+    ChainNumbers source(numbers);  // the trace makes only the numbers it reads
+    trace_photon_path(ctx_, source, max_depth_, &p.path);
     evaluate(p, view);
     count_candidate(p, view);
   };
@@ -94,7 +101,7 @@ ChainPassRecord MetropolisShooter::run_pass(int64_t iteration, int64_t steps, co
                      " uniform paths; the camera sees no lit surface (try more --photons or check the light)");
   } else {
     // The hit points are new this pass: the state's F is judged afresh.
-    chain_.reevaluate_current([&](ChainPath& p) { evaluate(p, view); });
+    chain_.reevaluate_current([&](ChainPath& p, CandidateNumbers&) { evaluate(p, view); });
   }
 
   uint64_t pass_uniform = 0, pass_visible = 0;

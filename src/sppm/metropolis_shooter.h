@@ -112,7 +112,7 @@ class MetropolisShooter {
   struct ChainPath {
     std::vector<Real> u;
     double F = 0;
-    size_t used = 0;  // the leading numbers of u its trace read (photon_path.h)
+    size_t used = 0;  // the leading numbers of u its trace read (set by the chain)
     PhotonPath path;
   };
   struct PassView;  // the hit points and tree a pass evaluates against

@@ -9,10 +9,26 @@
 
 namespace ps {
 
+namespace {
+
+struct ArraySource final : PrimarySampleSource {
+  const Real* u;
+  explicit ArraySource(const Real* numbers) : u(numbers) {}
+  const Real* block(int first, int) override { return u + first; }
+};
+
+}  // namespace
+
 void trace_photon_path(const RenderContext& ctx, const Real* u, int max_depth, PhotonPath* path) {
+  ArraySource source(u);
+  trace_photon_path(ctx, source, max_depth, path);
+}
+
+void trace_photon_path(const RenderContext& ctx, PrimarySampleSource& numbers, int max_depth, PhotonPath* path) {
   path->deposits.clear();
   path->segments = 0;
   if (ctx.emitters.empty() || max_depth < 1) return;
+  const Real* u = numbers.block(0, 5);
 
   // Emission: a diffuse emitter of radiance L_e and area A, chosen with
   // probability p_l, starts the photon with flux L_e * pi * A * sides / p_l
@@ -43,7 +59,7 @@ void trace_photon_path(const RenderContext& ctx, const Real* u, int max_depth, P
     }
     if (k + 1 == max_depth) return;
 
-    const Real* v = u + 5 + 4 * k;
+    const Real* v = numbers.block(5 + 4 * k, 4);
     BsdfSample bs;
     if (!ctx.photon_adjoint_correction && !m.is_specular()) {
       // Test-only: the photon scattered as an eye path would be (render_context.h).

@@ -60,8 +60,25 @@ inline int photon_path_numbers_read(const PhotonPath& path, int max_depth) {
   return 5 + 4 * std::min(path.segments, max_depth - 1);
 }
 
-// Traces the path of u (photon_path_dimension(max_depth) numbers) into
-// *path (cleared first). max_depth bounds the surface hits.
+// Where a trace reads its numbers: block(first, count) gives u[first ..
+// first + count - 1]. A trace asks for the emission's [0, 5) first, then
+// [5 + 4k, 9 + 4k) once bounce k is to scatter, each block once and in
+// this order, and reads nothing else; so a source may make the numbers
+// only when asked (the Markov chain's candidates, metropolis/
+// candidate_numbers.h), and the numbers never asked for are never read.
+class PrimarySampleSource {
+ public:
+  virtual const Real* block(int first, int count) = 0;
+
+ protected:
+  ~PrimarySampleSource() = default;
+};
+
+// Traces the path of the numbers `u` gives into *path (cleared first).
+// max_depth bounds the surface hits.
+void trace_photon_path(const RenderContext& ctx, PrimarySampleSource& u, int max_depth, PhotonPath* path);
+
+// The same with all photon_path_dimension(max_depth) numbers in an array.
 void trace_photon_path(const RenderContext& ctx, const Real* u, int max_depth, PhotonPath* path);
 
 }  // namespace ps
