@@ -10,10 +10,13 @@ namespace ps {
 namespace {
 
 // The wrap of v in (-1, 2), unchecked: a mutation's loop knows u and the
-// offset lie in [0, 1), which keeps v there.
+// offset lie in [0, 1), which keeps v there. Selects, not branches: which
+// way a coordinate wraps is a coin toss the branch predictor loses (the
+// same values as "if (v >= 1) v -= 1; if (v < 0) v += 1;": at most one
+// term is not zero, and adding +0 changes no v this can be, -0 never
+// arising from u +/- offset).
 Real wrapped(double v) {
-  if (v >= 1) v -= 1;
-  if (v < 0) v += 1;  // may give exactly 1.0 for v = -tiny: handled below
+  v = v + (v >= 1 ? -1.0 : 0.0) + (v < 0 ? 1.0 : 0.0);  // may give exactly 1.0 for v = -tiny: below
   Real r = Real(v);
   // [1 - 2^-25, 1] rounds to 1.0f, which on the torus is the point 0: the
   // nearest float of [0, 1) to those values, going round the circle.
@@ -47,7 +50,10 @@ void mutate_primary_sample(Rng& rng, double d, const Real* u, Real* u_out, size_
     require_unit_coordinate(u[j]);
     const MutationDraw draw = mutation_draw(rng.next_u32());
     const double offset = mutation_offset_in_float(draw.xi, exponent);  // in [0, 1)
-    u_out[j] = wrapped(draw.positive ? double(u[j]) + offset : double(u[j]) - offset);
+    // +/-1 times the offset, not a branch (as in wrapped()): exact, and
+    // u + (-offset) is u - offset.
+    const double sign = 2.0 * double(draw.positive) - 1.0;
+    u_out[j] = wrapped(double(u[j]) + sign * offset);
   }
 }
 
