@@ -197,6 +197,13 @@ TEST(Mutation, PrefixMutatedAndTheRestDrawnFresh) {
   mutate_prefix_and_resample_rest(a, d, u, all_a, 5, 5);
   mutate_primary_sample(b, d, u, all_b, 5);
   for (int j = 0; j < 5; ++j) EXPECT_EQ(all_a[j], all_b[j]);
+  // The exponent given once is the same call.
+  Rng e(46), f(46);
+  Real with_d[5], with_exponent[5];
+  mutate_prefix_and_resample_rest(e, d, u, with_d, 3, 5);
+  mutate_prefix_with_exponent(f, mutation_exponent_in_float(d), u, with_exponent, 3, 5);
+  for (int j = 0; j < 5; ++j) EXPECT_EQ(with_d[j], with_exponent[j]);
+  EXPECT_EQ(e.next_u32(), f.next_u32());
   Rng c(45), fresh(45);
   mutate_prefix_and_resample_rest(c, d, u, out, 0, 5);
   for (int j = 0; j < 5; ++j) EXPECT_EQ(out[j], fresh.uniform());

@@ -27,6 +27,7 @@
 #include "math/real.h"
 #include "math/rng.h"
 #include "metropolis/mutation.h"
+#include "paper/metropolis_equations.h"
 
 namespace ps {
 
@@ -38,7 +39,7 @@ class CandidateNumbers {
   }
   // The state's numbers `from`, of which it read the first from_used, moved with size d.
   static CandidateNumbers mutation(Rng& rng, double d, const Real* from, size_t from_used, Real* u, size_t n) {
-    return CandidateNumbers(&rng, d, from, std::min(from_used, n), u, n, 0);
+    return CandidateNumbers(&rng, mutation_exponent_in_float(d), from, std::min(from_used, n), u, n, 0);
   }
 
   // u[first .. first + count - 1]; first + count <= n (std::invalid_argument).
@@ -56,19 +57,19 @@ class CandidateNumbers {
   size_t read() const { return read_; }
 
  private:
-  CandidateNumbers(Rng* rng, double d, const Real* from, size_t from_used, Real* u, size_t n, size_t made)
-      : rng_(rng), d_(d), from_(from), from_used_(from_used), u_(u), n_(n), made_(made) {}
+  CandidateNumbers(Rng* rng, float exponent, const Real* from, size_t from_used, Real* u, size_t n, size_t made)
+      : rng_(rng), exponent_(exponent), from_(from), from_used_(from_used), u_(u), n_(n), made_(made) {}
 
   void make_until(size_t end) {
     if (!rng_) throw std::logic_error("candidate numbers: reading past the numbers made");
     const size_t count = end - made_;
     const size_t moved = from_used_ > made_ ? std::min(from_used_ - made_, count) : 0;
-    mutate_prefix_and_resample_rest(*rng_, d_, from_ + made_, u_ + made_, moved, count);
+    mutate_prefix_with_exponent(*rng_, exponent_, from_ + made_, u_ + made_, moved, count);
     made_ = end;
   }
 
   Rng* rng_;           // the mutation's; null: nothing more may be made
-  double d_;           // the mutation size
+  float exponent_;     // the mutation's, mutation_exponent_in_float(d), once per proposal
   const Real* from_;   // the state's numbers
   size_t from_used_;   // the state's prefix
   Real* u_;

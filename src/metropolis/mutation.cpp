@@ -44,8 +44,9 @@ Real mutate_coordinate(Real u, bool positive, double offset) {
   return wrapped(positive ? double(u) + offset : double(u) - offset);
 }
 
-void mutate_primary_sample(Rng& rng, double d, const Real* u, Real* u_out, size_t n) {
-  const float exponent = mutation_exponent_in_float(d);  // checks d
+namespace {
+
+void move_coordinates(Rng& rng, float exponent, const Real* u, Real* u_out, size_t n) {
   for (size_t j = 0; j < n; ++j) {
     require_unit_coordinate(u[j]);
     const MutationDraw draw = mutation_draw(rng.next_u32());
@@ -57,11 +58,21 @@ void mutate_primary_sample(Rng& rng, double d, const Real* u, Real* u_out, size_
   }
 }
 
+}  // namespace
+
+void mutate_primary_sample(Rng& rng, double d, const Real* u, Real* u_out, size_t n) {
+  move_coordinates(rng, mutation_exponent_in_float(d), u, u_out, n);  // checks d
+}
+
 void mutate_prefix_and_resample_rest(Rng& rng, double d, const Real* u, Real* u_out, size_t used, size_t n) {
+  mutate_prefix_with_exponent(rng, mutation_exponent_in_float(d), u, u_out, used, n);
+}
+
+void mutate_prefix_with_exponent(Rng& rng, float exponent, const Real* u, Real* u_out, size_t used, size_t n) {
   if (used > n)
     throw std::invalid_argument("mutation: prefix of " + std::to_string(used) + " coordinates out of " +
                                 std::to_string(n));
-  mutate_primary_sample(rng, d, u, u_out, used);
+  move_coordinates(rng, exponent, u, u_out, used);
   for (size_t j = used; j < n; ++j) u_out[j] = rng.uniform();
 }
 

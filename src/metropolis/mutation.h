@@ -57,4 +57,9 @@ void mutate_primary_sample(Rng& rng, double d, const Real* u, Real* u_out, size_
 // all. used <= n (else std::invalid_argument).
 void mutate_prefix_and_resample_rest(Rng& rng, double d, const Real* u, Real* u_out, size_t used, size_t n);
 
+// The same with exponent = mutation_exponent_in_float(d) given: the
+// chain's proposal computes it once and moves its numbers a block at a
+// time (candidate_numbers.h). The same values and draws.
+void mutate_prefix_with_exponent(Rng& rng, float exponent, const Real* u, Real* u_out, size_t used, size_t n);
+
 }  // namespace ps
