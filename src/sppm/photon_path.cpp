@@ -76,7 +76,7 @@ void trace_photon_path(const RenderContext& ctx, PrimarySampleSource& numbers, i
     double q = flux.max() > 0 ? std::min(1.0, next.max() / flux.max()) : 0.0;
     if (!(double(v[3]) < q)) return;
     flux = next / q;
-    ray = spawn_ray(hit, bs.wi);
+    spawn_ray(hit, bs.wi, &ray);
   }
 }
 
