@@ -193,6 +193,17 @@ TEST(Bvh, MatchesBruteForceOnTriangleSoup) {
   EXPECT_GT(c.hits, c.rays / 10);
 }
 
+// Past bvh_block_cost's threshold the SAH makes leaves of up to 8
+// triangles, two blocks of 4 (padded lanes in most).
+TEST(Bvh, MatchesBruteForceOnLargeTreesOfBigLeaves) {
+  for (const Scene& s : {test::scene_of(test::make_icosphere(6)), test::make_triangle_soup(40000, Real(0.02), 3)}) {
+    ASSERT_GE(s.triangles.size(), size_t(1) << 15);
+    Comparison c = compare_with_brute_force(s, 400, 17);
+    EXPECT_EQ(c.mismatches, 0) << c.first_mismatch;
+    EXPECT_GT(c.hits, c.rays / 10);
+  }
+}
+
 TEST(Bvh, MatchesBruteForceOnClosedBox) {
   Scene s = test::scene_of(test::make_box_mesh({-1, -2, -3}, {4, 5, 6}));
   Comparison c = compare_with_brute_force(s, 25000, 101);
@@ -269,11 +280,12 @@ TEST(Bvh, EmptySceneMisses) {
 }
 
 TEST(Bvh, TiesGoToTheLowerTriangleNumber) {
-  // Ten exact copies: all centroids coincide, so the build halves them
-  // into several leaves, and every ray meets all ten at the same t.
+  // Twenty exact copies: all centroids coincide, so the build halves them
+  // into several leaves (of at most kBvhMaxLeafTriangles), and every ray
+  // meets all twenty at the same t.
   Scene s;
   add_triangle(&s, {5, 5, 5}, {6, 5, 5}, {5, 6, 5});  // elsewhere: number 0
-  for (int i = 0; i < 10; ++i) add_triangle(&s, {0, 0, 0}, {1, 0, 0}, {0, 1, 0});
+  for (int i = 0; i < 20; ++i) add_triangle(&s, {0, 0, 0}, {1, 0, 0}, {0, 1, 0});
   std::vector<uint32_t> numbers;
   for (uint32_t i = 0; i < s.triangles.size(); ++i) numbers.push_back(i);
   ASSERT_GT(build_bvh(s.triangles, numbers).nodes.size(), 5u);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <algorithm>
 #include <limits>
 #include <string>
 #include <utility>
@@ -9,6 +10,7 @@
 #include "geometry/aabb.h"
 #include "geometry/bvh_wide_slab.h"
 #include "geometry/triangle_intersect.h"
+#include "geometry/triangle_intersect4.h"
 #include "util/error.h"
 
 namespace ps {
@@ -64,7 +66,7 @@ constexpr int kWideStackSize = (kBvhWidth - 1) * kBvhStackSize + 1;
 // its siblings (8 % more rays per second on the 129K-triangle Cornell, no
 // change on the small scenes).
 template <class VisitLeaf>
-void traverse(const std::vector<BvhWideNode>& nodes, const std::vector<Triangle>& triangles, const Ray& ray,
+void traverse(const std::vector<BvhWideNode>& nodes, const std::vector<TriangleBlock4>& blocks, const Ray& ray,
               const Real& tmax, VisitLeaf visit_leaf) {
   if (nodes.empty()) return;
   WideSlabRay slab(ray);
@@ -92,7 +94,7 @@ void traverse(const std::vector<BvhWideNode>& nodes, const std::vector<Triangle>
         const char* lines = reinterpret_cast<const char*>(&nodes[c.offset]);
         for (size_t line = 0; line < sizeof(BvhWideNode); line += 64) _mm_prefetch(lines + line, _MM_HINT_T0);
       } else {
-        _mm_prefetch(reinterpret_cast<const char*>(&triangles[c.offset]), _MM_HINT_T0);
+        _mm_prefetch(reinterpret_cast<const char*>(&blocks[c.offset / 4]), _MM_HINT_T0);
       }
       int k = size++;
       while (k > base && stack[k - 1].entry < c.entry) {
@@ -133,34 +135,80 @@ Bvh::Bvh(const std::vector<Triangle>& triangles, const std::vector<uint8_t>& deg
   if (bvh_wide_depth(nodes_) > kBvhStackSize) {
     throw RunError("BVH deeper than its traversal stack");
   }
-  triangles_.reserve(tree.triangles.size());
-  numbers_.reserve(tree.triangles.size());
-  normals_.reserve(tree.triangles.size());
-  for (uint32_t number : tree.triangles) {
-    triangles_.push_back(triangles[number]);
-    numbers_.push_back(int32_t(number));
-    normals_.push_back(unit_normal(triangles[number]));
+  // Every leaf starts a block of 4 (TriangleBlock4): the tree-order arrays
+  // are padded to it, the leaf's unused lanes repeating its first triangle,
+  // and the leaves' offsets moved to their padded start.
+  std::vector<std::pair<uint32_t, uint32_t>> leaves;  // (first, count) in tree order
+  for (const BvhWideNode& node : nodes_) {
+    for (uint32_t i = 0; i < node.children; ++i) {
+      if (node.count[i] != 0) leaves.emplace_back(node.offset[i], node.count[i]);
+    }
   }
+  std::sort(leaves.begin(), leaves.end());
+  std::vector<uint32_t> padded_first(tree.triangles.size());
+  for (const auto& [first, count] : leaves) {
+    uint32_t start = uint32_t(triangles_.size());
+    padded_first[first] = start;
+    uint32_t padded = (count + 3) / 4 * 4;
+    blocks_.resize(blocks_.size() + padded / 4);
+    for (uint32_t i = 0; i < padded; ++i) {
+      uint32_t number = tree.triangles[first + (i < count ? i : 0)];
+      triangles_.push_back(triangles[number]);
+      numbers_.push_back(int32_t(number));
+      normals_.push_back(unit_normal(triangles[number]));
+      set_lane(&blocks_[(start + i) / 4], int(i % 4), triangles[number]);
+    }
+  }
+  for (BvhWideNode& node : nodes_) {
+    for (uint32_t i = 0; i < node.children; ++i) {
+      if (node.count[i] != 0) node.offset[i] = padded_first[node.offset[i]];
+    }
+  }
+  triangle_count_ = tree.triangles.size();
 }
 
 namespace {
 
-// The closest hit among the leaves, for rays with r.kz == kz.
+// Lanes of the block starting at `base` that belong to a leaf [first, first + count).
+inline int leaf_lanes(uint32_t base, uint32_t first, uint32_t count) {
+  uint32_t left = first + count - base;
+  return left >= 4 ? 0xF : (1 << left) - 1;
+}
+
+// The closest hit among the leaves, for rays with r.kz == kz. A leaf's
+// blocks are tested 4 triangles at a time; all lanes of a block see the
+// tmax of the block's start, which changes no answer: a lane beyond a hit
+// found meanwhile loses to it in `closer`.
 template <int kz>
-bool closest_hit(const std::vector<BvhWideNode>& nodes, const std::vector<Triangle>& triangles,
-                 const std::vector<int32_t>& numbers, const Ray& ray, const WatertightRay& wr, TriangleHit* best,
-                 uint32_t* best_index) {
+bool closest_hit(const std::vector<BvhWideNode>& nodes, const std::vector<TriangleBlock4>& blocks,
+                 const std::vector<Triangle>& triangles, const std::vector<int32_t>& numbers, const Ray& ray,
+                 const WatertightRay& wr, TriangleHit* best, uint32_t* best_index) {
   int32_t best_number = -1;
   Real tmax = ray.tmax;
-  traverse(nodes, triangles, ray, tmax, [&](uint32_t first, uint32_t count) {
-    for (uint32_t i = first; i < first + count; ++i) {
-      TriangleHit h;
-      if (intersect_triangle_along<kz>(wr, ray.tmin, tmax, triangles[i], &h) &&
-          closer(h, numbers[i], *best, best_number)) {
-        *best = h;
-        best_number = numbers[i];
-        *best_index = i;
-        tmax = h.t;
+  WatertightRay4 wr4(wr);
+  traverse(nodes, blocks, ray, tmax, [&](uint32_t first, uint32_t count) {
+    for (uint32_t base = first; base < first + count; base += 4) {
+      TriangleHit4 h4;
+      int redo = 0;
+      int hits = intersect_triangles4_along<kz>(wr4, ray.tmin, tmax, blocks[base / 4],
+                                                leaf_lanes(base, first, count), &h4, &redo);
+      for (int j = 0; (hits | redo) >> j != 0; ++j) {
+        TriangleHit h;
+        if (hits >> j & 1) {
+          h.t = h4.t[j];
+          h.b0 = h4.b0[j];
+          h.b1 = h4.b1[j];
+          h.b2 = h4.b2[j];
+        } else if ((redo >> j & 1) == 0 || !intersect_triangle_along<kz>(wr, ray.tmin, tmax, triangles[base + j], &h)) {
+          continue;
+        }
+        uint32_t i = base + uint32_t(j);
+        if (closer(h, numbers[i], *best, best_number)) {
+          *best = h;
+          best_number = numbers[i];
+          *best_index = i;
+          tmax = h.t;
+        }
       }
     }
     return false;
@@ -169,13 +217,24 @@ bool closest_hit(const std::vector<BvhWideNode>& nodes, const std::vector<Triang
 }
 
 template <int kz>
-bool any_hit(const std::vector<BvhWideNode>& nodes, const std::vector<Triangle>& triangles, const Ray& ray,
-             const WatertightRay& wr) {
+bool any_hit(const std::vector<BvhWideNode>& nodes, const std::vector<TriangleBlock4>& blocks,
+             const std::vector<Triangle>& triangles, const Ray& ray, const WatertightRay& wr) {
   bool found = false;
-  traverse(nodes, triangles, ray, ray.tmax, [&](uint32_t first, uint32_t count) {
-    TriangleHit h;
-    for (uint32_t i = first; i < first + count; ++i) {
-      if (intersect_triangle_along<kz>(wr, ray.tmin, ray.tmax, triangles[i], &h)) return found = true;
+  WatertightRay4 wr4(wr);
+  traverse(nodes, blocks, ray, ray.tmax, [&](uint32_t first, uint32_t count) {
+    for (uint32_t base = first; base < first + count; base += 4) {
+      TriangleHit4 h4;
+      int redo = 0;
+      if (intersect_triangles4_along<kz>(wr4, ray.tmin, ray.tmax, blocks[base / 4], leaf_lanes(base, first, count),
+                                         &h4, &redo) != 0) {
+        return found = true;
+      }
+      TriangleHit h;
+      for (int j = 0; redo >> j != 0; ++j) {
+        if ((redo >> j & 1) && intersect_triangle_along<kz>(wr, ray.tmin, ray.tmax, triangles[base + j], &h)) {
+          return found = true;
+        }
+      }
     }
     return false;
   });
@@ -189,9 +248,9 @@ bool Bvh::intersect(const Ray& ray, Hit* hit) const {
   if (!make_watertight_ray(ray, &wr)) return false;
   TriangleHit best;
   uint32_t i = 0;
-  bool found = wr.kz == 0   ? closest_hit<0>(nodes_, triangles_, numbers_, ray, wr, &best, &i)
-               : wr.kz == 1 ? closest_hit<1>(nodes_, triangles_, numbers_, ray, wr, &best, &i)
-                            : closest_hit<2>(nodes_, triangles_, numbers_, ray, wr, &best, &i);
+  bool found = wr.kz == 0   ? closest_hit<0>(nodes_, blocks_, triangles_, numbers_, ray, wr, &best, &i)
+               : wr.kz == 1 ? closest_hit<1>(nodes_, blocks_, triangles_, numbers_, ray, wr, &best, &i)
+                            : closest_hit<2>(nodes_, blocks_, triangles_, numbers_, ray, wr, &best, &i);
   if (!found) return false;
   fill_hit(triangles_[i], normals_[i], numbers_[i], best, hit);
   return true;
@@ -200,9 +259,9 @@ bool Bvh::intersect(const Ray& ray, Hit* hit) const {
 bool Bvh::occluded(const Ray& ray) const {
   WatertightRay wr;
   if (!make_watertight_ray(ray, &wr)) return false;
-  return wr.kz == 0   ? any_hit<0>(nodes_, triangles_, ray, wr)
-         : wr.kz == 1 ? any_hit<1>(nodes_, triangles_, ray, wr)
-                      : any_hit<2>(nodes_, triangles_, ray, wr);
+  return wr.kz == 0   ? any_hit<0>(nodes_, blocks_, triangles_, ray, wr)
+         : wr.kz == 1 ? any_hit<1>(nodes_, blocks_, triangles_, ray, wr)
+                      : any_hit<2>(nodes_, blocks_, triangles_, ray, wr);
 }
 
 bool intersect_brute_force(const std::vector<Triangle>& triangles, const std::vector<uint8_t>& degenerate,

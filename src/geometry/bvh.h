@@ -20,6 +20,7 @@
 #include "geometry/hit.h"
 #include "geometry/ray.h"
 #include "geometry/triangle.h"
+#include "geometry/triangle_intersect4.h"
 
 namespace ps {
 
@@ -38,13 +39,17 @@ class Bvh {
   bool occluded(const Ray& ray) const;
 
   size_t node_count() const { return nodes_.size(); }  // wide nodes
-  size_t triangle_count() const { return triangles_.size(); }  // in the tree (degenerate ones excluded)
+  size_t triangle_count() const { return triangle_count_; }  // in the tree (degenerate ones excluded)
 
  private:
   std::vector<BvhWideNode> nodes_;  // the 8-wide tree the queries walk (kBvhWidth)
-  std::vector<Triangle> triangles_;  // vertex positions in tree order
-  std::vector<int32_t> numbers_;     // their triangle numbers
-  std::vector<Vec3> normals_;        // their unit_normal, computed once (fill_hit)
+  // Tree order, each leaf padded to whole blocks of 4 (its first triangle
+  // repeated): a leaf's triangle i of block b is at index 4 b + i.
+  std::vector<TriangleBlock4> blocks_;  // the leaves' positions, 4 lanes (the test's input)
+  std::vector<Triangle> triangles_;     // the same positions, one triangle each (scalar redo, fill_hit)
+  std::vector<int32_t> numbers_;        // their triangle numbers
+  std::vector<Vec3> normals_;           // their unit_normal, computed once (fill_hit)
+  size_t triangle_count_ = 0;
 };
 
 // The same queries by testing every triangle: the tests' independent check.

@@ -31,7 +31,8 @@ int bucket_of(Real c, Real lo, Real extent) {
 
 class Builder {
  public:
-  Builder(std::vector<BuildItem>* items, std::vector<BvhNode>* nodes) : items_(*items), nodes_(*nodes) {}
+  Builder(std::vector<BuildItem>* items, std::vector<BvhNode>* nodes, Real block_cost)
+      : items_(*items), nodes_(*nodes), block_cost_(block_cost) {}
 
   // Builds the subtree over items [begin, end) into node `index`; an
   // interior node's two children take the next two free slots, side by side.
@@ -123,7 +124,9 @@ class Builder {
 
     Real area = bounds.surface_area();
     Real split_cost = kTraversalCost * area + best_cost;
-    Real leaf_cost = Real(n) * area;
+    // Leaves are tested in blocks of 4 (triangle_intersect4.h): a block
+    // costs the same however many of its lanes are used.
+    Real leaf_cost = block_cost_ * Real((n + 3) / 4) * area;
     if (n <= size_t(kBvhMaxLeafTriangles) && leaf_cost <= split_cost) return end;
 
     auto mid = std::partition(first, last, [&](const BuildItem& it) {
@@ -134,6 +137,7 @@ class Builder {
 
   std::vector<BuildItem>& items_;
   std::vector<BvhNode>& nodes_;
+  Real block_cost_;  // of one block of 4 triangles, relative to kTraversalCost
 };
 
 }  // namespace
@@ -153,7 +157,7 @@ BvhTree build_bvh(const std::vector<Triangle>& triangles, const std::vector<uint
   // A binary tree with leaves of at least one triangle has < 2n nodes.
   tree.nodes.reserve(2 * items.size());
   tree.nodes.resize(1);
-  Builder builder(&items, &tree.nodes);
+  Builder builder(&items, &tree.nodes, bvh_block_cost(numbers.size()));
   builder.build(0, items.size(), 1, 0);
   tree.triangles.reserve(items.size());
   for (const BuildItem& item : items) tree.triangles.push_back(item.number);

@@ -21,7 +21,18 @@ struct BvhNode {
 };
 static_assert(sizeof(BvhNode) == 32, "BvhNode should stay 32 bytes");
 
-constexpr int kBvhMaxLeafTriangles = 4;
+// Two blocks of 4 (triangle_intersect4.h): against 4, 8 gave 5-9 % more
+// rays per second on the 129K-triangle Cornell (a third of the nodes);
+// 12 and 16 gained no more.
+constexpr int kBvhMaxLeafTriangles = 8;
+
+// The SAH's cost of testing one block of 4 triangles, relative to visiting
+// a node (kTraversalCost, 1). Measured, not derived: on a tree of many
+// triangles, whose nodes miss the caches, 1 (leaves of up to 8) was
+// fastest; on the small scenes (Door, Dark Room, Cornell), where the whole
+// tree stays in cache and a triangle test is the cost, 1 lost 4-11 % and
+// 4 (smaller leaves) was level with the scalar leaves of before.
+inline Real bvh_block_cost(size_t triangles) { return triangles >= (size_t(1) << 15) ? Real(1) : Real(4); }
 // Traversal keeps one deferred node per level, in a fixed stack of this size.
 constexpr int kBvhStackSize = 64;
 
