@@ -193,11 +193,11 @@ TEST(Bvh, MatchesBruteForceOnTriangleSoup) {
   EXPECT_GT(c.hits, c.rays / 10);
 }
 
-// Past bvh_block_cost's threshold the SAH makes leaves of up to 8
+// From kBvhBlockLeavesFrom triangles the SAH makes leaves of up to 8
 // triangles, two blocks of 4 (padded lanes in most).
 TEST(Bvh, MatchesBruteForceOnLargeTreesOfBigLeaves) {
   for (const Scene& s : {test::scene_of(test::make_icosphere(6)), test::make_triangle_soup(40000, Real(0.02), 3)}) {
-    ASSERT_GE(s.triangles.size(), size_t(1) << 15);
+    ASSERT_GE(s.triangles.size(), kBvhBlockLeavesFrom);
     Comparison c = compare_with_brute_force(s, 400, 17);
     EXPECT_EQ(c.mismatches, 0) << c.first_mismatch;
     EXPECT_GT(c.hits, c.rays / 10);
@@ -281,14 +281,14 @@ TEST(Bvh, EmptySceneMisses) {
 
 TEST(Bvh, TiesGoToTheLowerTriangleNumber) {
   // Twenty exact copies: all centroids coincide, so the build halves them
-  // into several leaves (of at most kBvhMaxLeafTriangles), and every ray
+  // into several leaves (of at most 4, or 8 in blocks), and every ray
   // meets all twenty at the same t.
   Scene s;
   add_triangle(&s, {5, 5, 5}, {6, 5, 5}, {5, 6, 5});  // elsewhere: number 0
   for (int i = 0; i < 20; ++i) add_triangle(&s, {0, 0, 0}, {1, 0, 0}, {0, 1, 0});
   std::vector<uint32_t> numbers;
   for (uint32_t i = 0; i < s.triangles.size(); ++i) numbers.push_back(i);
-  ASSERT_GT(build_bvh(s.triangles, numbers).nodes.size(), 5u);
+  ASSERT_GT(build_bvh(s.triangles, numbers, false).nodes.size(), 5u);
   Bvh bvh(s.triangles, s.degenerate);
   Rng rng(6);
   for (int i = 0; i < 200; ++i) {
@@ -309,7 +309,7 @@ TEST(Bvh, TreeIsWellFormed) {
   Scene s = test::make_triangle_soup(2000, Real(0.05), 2);
   std::vector<uint32_t> numbers;
   for (uint32_t i = 0; i < s.triangles.size(); ++i) numbers.push_back(i);
-  BvhTree tree = build_bvh(s.triangles, numbers);
+  BvhTree tree = build_bvh(s.triangles, numbers, false);
   std::vector<int> seen(s.triangles.size(), 0);
   for (size_t i = 0; i < tree.nodes.size(); ++i) {
     const BvhNode& n = tree.nodes[i];
@@ -319,7 +319,7 @@ TEST(Bvh, TreeIsWellFormed) {
              hi.y >= box.hi().y && hi.z >= box.hi().z;
     };
     if (n.count > 0) {
-      EXPECT_LE(n.count, kBvhMaxLeafTriangles);
+      EXPECT_LE(n.count, kBvhMaxScalarLeafTriangles);
       for (uint32_t k = n.offset; k < n.offset + n.count; ++k) {
         uint32_t t = tree.triangles[k];
         ++seen[t];
@@ -349,7 +349,7 @@ TEST(Bvh, DepthStaysWithinTheStackOnPathologicalInput) {
   }
   std::vector<uint32_t> numbers;
   for (uint32_t i = 0; i < s.triangles.size(); ++i) numbers.push_back(i);
-  int depth = bvh_depth(build_bvh(s.triangles, numbers).nodes);
+  int depth = bvh_depth(build_bvh(s.triangles, numbers, false).nodes);
   EXPECT_LE(depth, kBvhStackSize);
   EXPECT_GT(depth, 20);  // the input is pathological indeed
   // Rays along +x through every triangle, and back.

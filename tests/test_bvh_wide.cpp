@@ -169,7 +169,7 @@ Aabb child_box(const BvhWideNode& node, int i) {
 // boxes; interior children come after their parent; no more than
 // kBvhWidth children, and at least 2 but for a root that is a leaf.
 void expect_well_formed(const Scene& s, const std::string& name) {
-  BvhTree tree = build_bvh(s.triangles, all_numbers(s));
+  BvhTree tree = build_bvh(s.triangles, all_numbers(s), false);
   std::vector<BvhWideNode> wide = collapse_bvh(tree.nodes);
   ASSERT_FALSE(wide.empty()) << name;
   std::vector<int> seen(s.triangles.size(), 0);
@@ -229,7 +229,7 @@ TEST(BvhWide, FullerNodesAndFewerLevelsOnALargeSoup) {
   // bottom of a greedy top-down collapse leaves some nodes with 2 or 3)
   // and halves the depth at least.
   Scene s = test::make_triangle_soup(2000, Real(0.05), 3);
-  BvhTree tree = build_bvh(s.triangles, all_numbers(s));
+  BvhTree tree = build_bvh(s.triangles, all_numbers(s), false);
   std::vector<BvhWideNode> wide = collapse_bvh(tree.nodes);
   size_t children = 0;
   for (const BvhWideNode& node : wide) children += node.children;
@@ -245,7 +245,7 @@ TEST(BvhWide, DepthOfAPathologicalTreeStaysWithinTheStack) {
     Real x = std::ldexp(Real(1), i);
     add_triangle(&s, {x, 0, 0}, {x, 1, 0}, {x, 0, 1});
   }
-  BvhTree tree = build_bvh(s.triangles, all_numbers(s));
+  BvhTree tree = build_bvh(s.triangles, all_numbers(s), false);
   std::vector<BvhWideNode> wide = collapse_bvh(tree.nodes);
   EXPECT_LE(bvh_wide_depth(wide), bvh_depth(tree.nodes));
   EXPECT_LE(bvh_wide_depth(wide), kBvhStackSize);

@@ -66,7 +66,7 @@ constexpr int kWideStackSize = (kBvhWidth - 1) * kBvhStackSize + 1;
 // its siblings (8 % more rays per second on the 129K-triangle Cornell, no
 // change on the small scenes).
 template <class VisitLeaf>
-void traverse(const std::vector<BvhWideNode>& nodes, const std::vector<TriangleBlock4>& blocks, const Ray& ray,
+void traverse(const std::vector<BvhWideNode>& nodes, const char* leaves, const Ray& ray,
               const Real& tmax, VisitLeaf visit_leaf) {
   if (nodes.empty()) return;
   WideSlabRay slab(ray);
@@ -94,7 +94,7 @@ void traverse(const std::vector<BvhWideNode>& nodes, const std::vector<TriangleB
         const char* lines = reinterpret_cast<const char*>(&nodes[c.offset]);
         for (size_t line = 0; line < sizeof(BvhWideNode); line += 64) _mm_prefetch(lines + line, _MM_HINT_T0);
       } else {
-        _mm_prefetch(reinterpret_cast<const char*>(&blocks[c.offset / 4]), _MM_HINT_T0);
+        _mm_prefetch(leaves + size_t(c.offset) * sizeof(Triangle), _MM_HINT_T0);
       }
       int k = size++;
       while (k > base && stack[k - 1].entry < c.entry) {
@@ -129,11 +129,21 @@ Bvh::Bvh(const std::vector<Triangle>& triangles, const std::vector<uint8_t>& deg
   for (size_t t = 0; t < triangles.size(); ++t) {
     if (traceable(triangles, degenerate, t)) numbers.push_back(uint32_t(t));
   }
-  BvhTree tree = build_bvh(triangles, numbers);
+  bool block_leaves = numbers.size() >= kBvhBlockLeavesFrom;
+  BvhTree tree = build_bvh(triangles, numbers, block_leaves);
   nodes_ = collapse_bvh(tree.nodes);
   // The build bounds the depth (bvh_build.cpp); a violation would overrun the stack.
   if (bvh_wide_depth(nodes_) > kBvhStackSize) {
     throw RunError("BVH deeper than its traversal stack");
+  }
+  if (!block_leaves) {
+    for (uint32_t number : tree.triangles) {
+      triangles_.push_back(triangles[number]);
+      numbers_.push_back(int32_t(number));
+      normals_.push_back(unit_normal(triangles[number]));
+    }
+    triangle_count_ = tree.triangles.size();
+    return;
   }
   // Every leaf starts a block of 4 (TriangleBlock4): the tree-order arrays
   // are padded to it, the leaf's unused lanes repeating its first triangle,
@@ -175,7 +185,15 @@ inline int leaf_lanes(uint32_t base, uint32_t first, uint32_t count) {
   return left >= 4 ? 0xF : (1 << left) - 1;
 }
 
-// The closest hit among the leaves, for rays with r.kz == kz. A leaf's
+static_assert(sizeof(TriangleBlock4) == 4 * sizeof(Triangle), "a block takes the room of its 4 triangles");
+
+// Where the leaves' data starts (blocks of 4 if the tree has them).
+inline const char* leaf_start(const std::vector<TriangleBlock4>& blocks, const std::vector<Triangle>& triangles) {
+  return blocks.empty() ? reinterpret_cast<const char*>(triangles.data()) : reinterpret_cast<const char*>(blocks.data());
+}
+
+// The closest hit among the leaves, for rays with r.kz == kz: one triangle
+// at a time in a tree without blocks (kBvhBlockLeavesFrom). A leaf's
 // blocks are tested 4 triangles at a time; all lanes of a block see the
 // tmax of the block's start, which changes no answer: a lane beyond a hit
 // found meanwhile loses to it in `closer`.
@@ -186,7 +204,20 @@ bool closest_hit(const std::vector<BvhWideNode>& nodes, const std::vector<Triang
   int32_t best_number = -1;
   Real tmax = ray.tmax;
   WatertightRay4 wr4(wr);
-  traverse(nodes, blocks, ray, tmax, [&](uint32_t first, uint32_t count) {
+  traverse(nodes, leaf_start(blocks, triangles), ray, tmax, [&](uint32_t first, uint32_t count) {
+    if (blocks.empty()) {
+      for (uint32_t i = first; i < first + count; ++i) {
+        TriangleHit h;
+        if (intersect_triangle_along<kz>(wr, ray.tmin, tmax, triangles[i], &h) &&
+            closer(h, numbers[i], *best, best_number)) {
+          *best = h;
+          best_number = numbers[i];
+          *best_index = i;
+          tmax = h.t;
+        }
+      }
+      return false;
+    }
     for (uint32_t base = first; base < first + count; base += 4) {
       TriangleHit4 h4;
       int redo = 0;
@@ -221,7 +252,14 @@ bool any_hit(const std::vector<BvhWideNode>& nodes, const std::vector<TriangleBl
              const std::vector<Triangle>& triangles, const Ray& ray, const WatertightRay& wr) {
   bool found = false;
   WatertightRay4 wr4(wr);
-  traverse(nodes, blocks, ray, ray.tmax, [&](uint32_t first, uint32_t count) {
+  traverse(nodes, leaf_start(blocks, triangles), ray, ray.tmax, [&](uint32_t first, uint32_t count) {
+    if (blocks.empty()) {
+      TriangleHit h;
+      for (uint32_t i = first; i < first + count; ++i) {
+        if (intersect_triangle_along<kz>(wr, ray.tmin, ray.tmax, triangles[i], &h)) return found = true;
+      }
+      return false;
+    }
     for (uint32_t base = first; base < first + count; base += 4) {
       TriangleHit4 h4;
       int redo = 0;

@@ -43,9 +43,10 @@ class Bvh {
 
  private:
   std::vector<BvhWideNode> nodes_;  // the 8-wide tree the queries walk (kBvhWidth)
-  // Tree order, each leaf padded to whole blocks of 4 (its first triangle
-  // repeated): a leaf's triangle i of block b is at index 4 b + i.
-  std::vector<TriangleBlock4> blocks_;  // the leaves' positions, 4 lanes (the test's input)
+  // Tree order; in a tree of kBvhBlockLeavesFrom triangles or more, each
+  // leaf padded to whole blocks of 4 (its first triangle repeated), a
+  // leaf's triangle i of block b at index 4 b + i.
+  std::vector<TriangleBlock4> blocks_;  // the leaves' positions, 4 lanes (empty: scalar leaves)
   std::vector<Triangle> triangles_;     // the same positions, one triangle each (scalar redo, fill_hit)
   std::vector<int32_t> numbers_;        // their triangle numbers
   std::vector<Vec3> normals_;           // their unit_normal, computed once (fill_hit)

@@ -31,8 +31,11 @@ int bucket_of(Real c, Real lo, Real extent) {
 
 class Builder {
  public:
-  Builder(std::vector<BuildItem>* items, std::vector<BvhNode>* nodes, Real block_cost)
-      : items_(*items), nodes_(*nodes), block_cost_(block_cost) {}
+  Builder(std::vector<BuildItem>* items, std::vector<BvhNode>* nodes, bool block_leaves)
+      : items_(*items),
+        nodes_(*nodes),
+        block_leaves_(block_leaves),
+        max_leaf_(size_t(block_leaves ? kBvhMaxLeafTriangles : kBvhMaxScalarLeafTriangles)) {}
 
   // Builds the subtree over items [begin, end) into node `index`; an
   // interior node's two children take the next two free slots, side by side.
@@ -75,10 +78,10 @@ class Builder {
 
     // All centroids coincide: no plane separates them, and halving by index
     // at least keeps the leaves small (coincident triangles).
-    if (!(extent > 0)) return n <= size_t(kBvhMaxLeafTriangles) ? end : begin + n / 2;
+    if (!(extent > 0)) return n <= max_leaf_ ? end : begin + n / 2;
 
     if (depth >= kSahMaxDepth) {
-      if (n <= size_t(kBvhMaxLeafTriangles)) return end;
+      if (n <= max_leaf_) return end;
       size_t mid = begin + n / 2;
       std::nth_element(first, items_.begin() + std::ptrdiff_t(mid), last,
                        [ax](const BuildItem& a, const BuildItem& b) { return a.centroid[ax] < b.centroid[ax]; });
@@ -120,14 +123,12 @@ class Builder {
     }
     // The smallest centroid lands in bucket 0 and the largest in the last,
     // so some plane always splits; the check only guards that reasoning.
-    if (best_plane < 0) return n <= size_t(kBvhMaxLeafTriangles) ? end : begin + n / 2;
+    if (best_plane < 0) return n <= max_leaf_ ? end : begin + n / 2;
 
     Real area = bounds.surface_area();
     Real split_cost = kTraversalCost * area + best_cost;
-    // Leaves are tested in blocks of 4 (triangle_intersect4.h): a block
-    // costs the same however many of its lanes are used.
-    Real leaf_cost = block_cost_ * Real((n + 3) / 4) * area;
-    if (n <= size_t(kBvhMaxLeafTriangles) && leaf_cost <= split_cost) return end;
+    Real leaf_cost = Real(block_leaves_ ? (n + 3) / 4 : n) * area;
+    if (n <= max_leaf_ && leaf_cost <= split_cost) return end;
 
     auto mid = std::partition(first, last, [&](const BuildItem& it) {
       return bucket_of(it.centroid[ax], lo, extent) <= best_plane;
@@ -137,12 +138,13 @@ class Builder {
 
   std::vector<BuildItem>& items_;
   std::vector<BvhNode>& nodes_;
-  Real block_cost_;  // of one block of 4 triangles, relative to kTraversalCost
+  bool block_leaves_;  // leaves priced by blocks of 4 (build_bvh)
+  size_t max_leaf_;
 };
 
 }  // namespace
 
-BvhTree build_bvh(const std::vector<Triangle>& triangles, const std::vector<uint32_t>& numbers) {
+BvhTree build_bvh(const std::vector<Triangle>& triangles, const std::vector<uint32_t>& numbers, bool block_leaves) {
   BvhTree tree;
   if (numbers.empty()) return tree;
   std::vector<BuildItem> items;
@@ -157,7 +159,7 @@ BvhTree build_bvh(const std::vector<Triangle>& triangles, const std::vector<uint
   // A binary tree with leaves of at least one triangle has < 2n nodes.
   tree.nodes.reserve(2 * items.size());
   tree.nodes.resize(1);
-  Builder builder(&items, &tree.nodes, bvh_block_cost(numbers.size()));
+  Builder builder(&items, &tree.nodes, block_leaves);
   builder.build(0, items.size(), 1, 0);
   tree.triangles.reserve(items.size());
   for (const BuildItem& item : items) tree.triangles.push_back(item.number);

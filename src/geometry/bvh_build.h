@@ -3,6 +3,7 @@
 // interior node are stored side by side, at offset and offset + 1.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -21,18 +22,20 @@ struct BvhNode {
 };
 static_assert(sizeof(BvhNode) == 32, "BvhNode should stay 32 bytes");
 
-// Two blocks of 4 (triangle_intersect4.h): against 4, 8 gave 5-9 % more
-// rays per second on the 129K-triangle Cornell (a third of the nodes);
-// 12 and 16 gained no more.
+// Leaves tested one triangle at a time (the scalar test) hold up to 4.
+// Tested in blocks of 4 (triangle_intersect4.h), up to 8: two blocks.
+// Against 4, 8 gave 5-9 % more rays per second on the 129K-triangle
+// Cornell (a third of the nodes); 12 and 16 gained no more.
 constexpr int kBvhMaxLeafTriangles = 8;
+constexpr int kBvhMaxScalarLeafTriangles = 4;
 
-// The SAH's cost of testing one block of 4 triangles, relative to visiting
-// a node (kTraversalCost, 1). Measured, not derived: on a tree of many
-// triangles, whose nodes miss the caches, 1 (leaves of up to 8) was
-// fastest; on the small scenes (Door, Dark Room, Cornell), where the whole
-// tree stays in cache and a triangle test is the cost, 1 lost 4-11 % and
-// 4 (smaller leaves) was level with the scalar leaves of before.
-inline Real bvh_block_cost(size_t triangles) { return triangles >= (size_t(1) << 15) ? Real(1) : Real(4); }
+// Blocks of 4 pay only in trees of many triangles, whose nodes miss the
+// caches: at 129K triangles 5 % more rays per second. On the small scenes
+// (Door, Dark Room, Cornell), where the whole tree stays in cache, every
+// block cost tried (1 to 4 node visits) lost 0-11 % against scalar leaves
+// (the Dark Room 5 % with cost 4), so they keep those.
+constexpr size_t kBvhBlockLeavesFrom = size_t(1) << 15;  // triangles
+
 // Traversal keeps one deferred node per level, in a fixed stack of this size.
 constexpr int kBvhStackSize = 64;
 
@@ -43,8 +46,11 @@ struct BvhTree {
 
 // Builds over the triangles listed in `numbers` (indices into `triangles`;
 // each must have a finite, nonzero normal: has_unit_normal). Deterministic:
-// the same input gives the same tree.
-BvhTree build_bvh(const std::vector<Triangle>& triangles, const std::vector<uint32_t>& numbers);
+// the same input gives the same tree. With block_leaves the SAH prices a
+// leaf by its blocks of 4 triangles (a block costs one node visit however
+// many lanes it uses) and allows kBvhMaxLeafTriangles; without, by its
+// triangles, up to kBvhMaxScalarLeafTriangles.
+BvhTree build_bvh(const std::vector<Triangle>& triangles, const std::vector<uint32_t>& numbers, bool block_leaves);
 
 // Depth of the tree (a single leaf is depth 1); the traversal stack needs
 // depth - 1 entries.
