@@ -189,23 +189,26 @@ static_assert(sizeof(TriangleBlock4) == 4 * sizeof(Triangle), "a block takes the
 
 // Where the leaves' data starts (blocks of 4 if the tree has them).
 inline const char* leaf_start(const std::vector<TriangleBlock4>& blocks, const std::vector<Triangle>& triangles) {
-  return blocks.empty() ? reinterpret_cast<const char*>(triangles.data()) : reinterpret_cast<const char*>(blocks.data());
+  if (blocks.empty()) return reinterpret_cast<const char*>(triangles.data());
+  return reinterpret_cast<const char*>(blocks.data());
 }
 
 // The closest hit among the leaves, for rays with r.kz == kz: one triangle
-// at a time in a tree without blocks (kBvhBlockLeavesFrom). A leaf's
+// at a time in a tree without blocks (kBvhBlockLeavesFrom), 4 at a time
+// with (kBlocks; a template parameter, so that the scalar trees pay
+// nothing for the blocks). A leaf's
 // blocks are tested 4 triangles at a time; all lanes of a block see the
 // tmax of the block's start, which changes no answer: a lane beyond a hit
 // found meanwhile loses to it in `closer`.
-template <int kz>
+template <int kz, bool kBlocks>
 bool closest_hit(const std::vector<BvhWideNode>& nodes, const std::vector<TriangleBlock4>& blocks,
                  const std::vector<Triangle>& triangles, const std::vector<int32_t>& numbers, const Ray& ray,
                  const WatertightRay& wr, TriangleHit* best, uint32_t* best_index) {
   int32_t best_number = -1;
   Real tmax = ray.tmax;
-  WatertightRay4 wr4(wr);
+  WatertightRay4 wr4 = kBlocks ? WatertightRay4(wr) : WatertightRay4();
   traverse(nodes, leaf_start(blocks, triangles), ray, tmax, [&](uint32_t first, uint32_t count) {
-    if (blocks.empty()) {
+    if constexpr (!kBlocks) {
       for (uint32_t i = first; i < first + count; ++i) {
         TriangleHit h;
         if (intersect_triangle_along<kz>(wr, ray.tmin, tmax, triangles[i], &h) &&
@@ -217,64 +220,67 @@ bool closest_hit(const std::vector<BvhWideNode>& nodes, const std::vector<Triang
         }
       }
       return false;
-    }
-    for (uint32_t base = first; base < first + count; base += 4) {
-      TriangleHit4 h4;
-      int redo = 0;
-      int hits = intersect_triangles4_along<kz>(wr4, ray.tmin, tmax, blocks[base / 4],
-                                                leaf_lanes(base, first, count), &h4, &redo);
-      for (int j = 0; (hits | redo) >> j != 0; ++j) {
-        TriangleHit h;
-        if (hits >> j & 1) {
-          h.t = h4.t[j];
-          h.b0 = h4.b0[j];
-          h.b1 = h4.b1[j];
-          h.b2 = h4.b2[j];
-        } else if ((redo >> j & 1) == 0 || !intersect_triangle_along<kz>(wr, ray.tmin, tmax, triangles[base + j], &h)) {
-          continue;
-        }
-        uint32_t i = base + uint32_t(j);
-        if (closer(h, numbers[i], *best, best_number)) {
-          *best = h;
-          best_number = numbers[i];
-          *best_index = i;
-          tmax = h.t;
+    } else {
+      for (uint32_t base = first; base < first + count; base += 4) {
+        TriangleHit4 h4;
+        int redo = 0;
+        int hits = intersect_triangles4_along<kz>(wr4, ray.tmin, tmax, blocks[base / 4],
+                                                  leaf_lanes(base, first, count), &h4, &redo);
+        for (int j = 0; (hits | redo) >> j != 0; ++j) {
+          TriangleHit h;
+          if (hits >> j & 1) {
+            h.t = h4.t[j];
+            h.b0 = h4.b0[j];
+            h.b1 = h4.b1[j];
+            h.b2 = h4.b2[j];
+          } else if ((redo >> j & 1) == 0 ||
+                     !intersect_triangle_along<kz>(wr, ray.tmin, tmax, triangles[base + j], &h)) {
+            continue;
+          }
+          uint32_t i = base + uint32_t(j);
+          if (closer(h, numbers[i], *best, best_number)) {
+            *best = h;
+            best_number = numbers[i];
+            *best_index = i;
+            tmax = h.t;
+          }
         }
       }
+      return false;
     }
-    return false;
   });
   return best_number >= 0;
 }
 
-template <int kz>
+template <int kz, bool kBlocks>
 bool any_hit(const std::vector<BvhWideNode>& nodes, const std::vector<TriangleBlock4>& blocks,
              const std::vector<Triangle>& triangles, const Ray& ray, const WatertightRay& wr) {
   bool found = false;
-  WatertightRay4 wr4(wr);
+  WatertightRay4 wr4 = kBlocks ? WatertightRay4(wr) : WatertightRay4();
   traverse(nodes, leaf_start(blocks, triangles), ray, ray.tmax, [&](uint32_t first, uint32_t count) {
-    if (blocks.empty()) {
+    if constexpr (!kBlocks) {
       TriangleHit h;
       for (uint32_t i = first; i < first + count; ++i) {
         if (intersect_triangle_along<kz>(wr, ray.tmin, ray.tmax, triangles[i], &h)) return found = true;
       }
       return false;
-    }
-    for (uint32_t base = first; base < first + count; base += 4) {
-      TriangleHit4 h4;
-      int redo = 0;
-      if (intersect_triangles4_along<kz>(wr4, ray.tmin, ray.tmax, blocks[base / 4], leaf_lanes(base, first, count),
-                                         &h4, &redo) != 0) {
-        return found = true;
-      }
-      TriangleHit h;
-      for (int j = 0; redo >> j != 0; ++j) {
-        if ((redo >> j & 1) && intersect_triangle_along<kz>(wr, ray.tmin, ray.tmax, triangles[base + j], &h)) {
+    } else {
+      for (uint32_t base = first; base < first + count; base += 4) {
+        TriangleHit4 h4;
+        int redo = 0;
+        if (intersect_triangles4_along<kz>(wr4, ray.tmin, ray.tmax, blocks[base / 4], leaf_lanes(base, first, count),
+                                           &h4, &redo) != 0) {
           return found = true;
         }
+        TriangleHit h;
+        for (int j = 0; redo >> j != 0; ++j) {
+          if ((redo >> j & 1) && intersect_triangle_along<kz>(wr, ray.tmin, ray.tmax, triangles[base + j], &h)) {
+            return found = true;
+          }
+        }
       }
+      return false;
     }
-    return false;
   });
   return found;
 }
@@ -286,9 +292,16 @@ bool Bvh::intersect(const Ray& ray, Hit* hit) const {
   if (!make_watertight_ray(ray, &wr)) return false;
   TriangleHit best;
   uint32_t i = 0;
-  bool found = wr.kz == 0   ? closest_hit<0>(nodes_, blocks_, triangles_, numbers_, ray, wr, &best, &i)
-               : wr.kz == 1 ? closest_hit<1>(nodes_, blocks_, triangles_, numbers_, ray, wr, &best, &i)
-                            : closest_hit<2>(nodes_, blocks_, triangles_, numbers_, ray, wr, &best, &i);
+  bool found;
+  if (blocks_.empty()) {
+    found = wr.kz == 0   ? closest_hit<0, false>(nodes_, blocks_, triangles_, numbers_, ray, wr, &best, &i)
+            : wr.kz == 1 ? closest_hit<1, false>(nodes_, blocks_, triangles_, numbers_, ray, wr, &best, &i)
+                         : closest_hit<2, false>(nodes_, blocks_, triangles_, numbers_, ray, wr, &best, &i);
+  } else {
+    found = wr.kz == 0   ? closest_hit<0, true>(nodes_, blocks_, triangles_, numbers_, ray, wr, &best, &i)
+            : wr.kz == 1 ? closest_hit<1, true>(nodes_, blocks_, triangles_, numbers_, ray, wr, &best, &i)
+                         : closest_hit<2, true>(nodes_, blocks_, triangles_, numbers_, ray, wr, &best, &i);
+  }
   if (!found) return false;
   fill_hit(triangles_[i], normals_[i], numbers_[i], best, hit);
   return true;
@@ -297,9 +310,14 @@ bool Bvh::intersect(const Ray& ray, Hit* hit) const {
 bool Bvh::occluded(const Ray& ray) const {
   WatertightRay wr;
   if (!make_watertight_ray(ray, &wr)) return false;
-  return wr.kz == 0   ? any_hit<0>(nodes_, blocks_, triangles_, ray, wr)
-         : wr.kz == 1 ? any_hit<1>(nodes_, blocks_, triangles_, ray, wr)
-                      : any_hit<2>(nodes_, blocks_, triangles_, ray, wr);
+  if (blocks_.empty()) {
+    return wr.kz == 0   ? any_hit<0, false>(nodes_, blocks_, triangles_, ray, wr)
+           : wr.kz == 1 ? any_hit<1, false>(nodes_, blocks_, triangles_, ray, wr)
+                        : any_hit<2, false>(nodes_, blocks_, triangles_, ray, wr);
+  }
+  return wr.kz == 0   ? any_hit<0, true>(nodes_, blocks_, triangles_, ray, wr)
+         : wr.kz == 1 ? any_hit<1, true>(nodes_, blocks_, triangles_, ray, wr)
+                      : any_hit<2, true>(nodes_, blocks_, triangles_, ray, wr);
 }
 
 bool intersect_brute_force(const std::vector<Triangle>& triangles, const std::vector<uint8_t>& degenerate,
