@@ -206,9 +206,11 @@ bool closest_hit(const std::vector<BvhWideNode>& nodes, const std::vector<Triang
                  const WatertightRay& wr, TriangleHit* best, uint32_t* best_index) {
   int32_t best_number = -1;
   Real tmax = ray.tmax;
-  WatertightRay4 wr4 = kBlocks ? WatertightRay4(wr) : WatertightRay4();
-  traverse(nodes, leaf_start(blocks, triangles), ray, tmax, [&](uint32_t first, uint32_t count) {
-    if constexpr (!kBlocks) {
+  // Two walks, not one with a branch per leaf: the scalar trees' walk then
+  // neither builds the 4-lane ray nor carries it in its closure (about 35
+  // instructions per ray on the Door, 4-5 % of its rays per second).
+  if constexpr (!kBlocks) {
+    traverse(nodes, leaf_start(blocks, triangles), ray, tmax, [&](uint32_t first, uint32_t count) {
       for (uint32_t i = first; i < first + count; ++i) {
         TriangleHit h;
         if (intersect_triangle_along<kz>(wr, ray.tmin, tmax, triangles[i], &h) &&
@@ -220,7 +222,10 @@ bool closest_hit(const std::vector<BvhWideNode>& nodes, const std::vector<Triang
         }
       }
       return false;
-    } else {
+    });
+  } else {
+    const WatertightRay4 wr4(wr);
+    traverse(nodes, leaf_start(blocks, triangles), ray, tmax, [&](uint32_t first, uint32_t count) {
       for (uint32_t base = first; base < first + count; base += 4) {
         TriangleHit4 h4;
         int redo = 0;
@@ -247,8 +252,8 @@ bool closest_hit(const std::vector<BvhWideNode>& nodes, const std::vector<Triang
         }
       }
       return false;
-    }
-  });
+    });
+  }
   return best_number >= 0;
 }
 
@@ -256,15 +261,17 @@ template <int kz, bool kBlocks>
 bool any_hit(const std::vector<BvhWideNode>& nodes, const std::vector<TriangleBlock4>& blocks,
              const std::vector<Triangle>& triangles, const Ray& ray, const WatertightRay& wr) {
   bool found = false;
-  WatertightRay4 wr4 = kBlocks ? WatertightRay4(wr) : WatertightRay4();
-  traverse(nodes, leaf_start(blocks, triangles), ray, ray.tmax, [&](uint32_t first, uint32_t count) {
-    if constexpr (!kBlocks) {
+  if constexpr (!kBlocks) {  // two walks, as closest_hit
+    traverse(nodes, leaf_start(blocks, triangles), ray, ray.tmax, [&](uint32_t first, uint32_t count) {
       TriangleHit h;
       for (uint32_t i = first; i < first + count; ++i) {
         if (intersect_triangle_along<kz>(wr, ray.tmin, ray.tmax, triangles[i], &h)) return found = true;
       }
       return false;
-    } else {
+    });
+  } else {
+    const WatertightRay4 wr4(wr);
+    traverse(nodes, leaf_start(blocks, triangles), ray, ray.tmax, [&](uint32_t first, uint32_t count) {
       for (uint32_t base = first; base < first + count; base += 4) {
         TriangleHit4 h4;
         int redo = 0;
@@ -280,8 +287,8 @@ bool any_hit(const std::vector<BvhWideNode>& nodes, const std::vector<TriangleBl
         }
       }
       return false;
-    }
-  });
+    });
+  }
   return found;
 }
 
