@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "scene_builders.h"
@@ -227,6 +228,47 @@ TEST(Sppm, SameSeedGivesBitIdenticalImage) {
   };
   EXPECT_EQ(render(5), render(5));
   EXPECT_NE(render(5), render(6));
+}
+
+}  // namespace
+}  // namespace ps
+
+namespace ps {
+namespace {
+
+// The guard of every SPPM iteration: one sum clears the finite case, and a
+// sum that overflows from finite terms must not be taken for a bad pixel.
+TEST(NonFiniteStage, NamesTheFirstStageAndIgnoresASumThatOnlyOverflows) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  SppmPixelStats s;
+  s.R = 0.25;
+  s.N = 12;
+  s.tau_uniform = Rgb(1, 2, 3);
+  s.tau_chain = Rgb(4, 5, 6);
+  const Rgb e(0.5, 0.5, 0.5), phi(7, 8, 9);
+  EXPECT_EQ(non_finite_stage(e, phi, s), nullptr);
+
+  // Finite terms whose sum is inf: still all finite.
+  const double big = std::numeric_limits<double>::max();
+  SppmPixelStats huge = s;
+  huge.tau_uniform = Rgb(big, big, big);
+  EXPECT_EQ(non_finite_stage(Rgb(big, big, big), phi, huge), nullptr);
+  // inf and -inf among the terms sum to NaN: caught.
+  EXPECT_STREQ(non_finite_stage(Rgb(inf, -inf, 0), phi, s), "the eye pass (emission seen directly)");
+
+  EXPECT_STREQ(non_finite_stage(e, Rgb(0, nan, 0), s), "the photon pass (phi, Eq. (3)/(5))");
+  SppmPixelStats bad_r = s;
+  bad_r.R = inf;
+  EXPECT_STREQ(non_finite_stage(e, phi, bad_r), "the statistics update (N, R: Eq. (1), (2)/(13))");
+  SppmPixelStats bad_n = s;
+  bad_n.N = nan;
+  EXPECT_STREQ(non_finite_stage(e, phi, bad_n), "the statistics update (N, R: Eq. (1), (2)/(13))");
+  SppmPixelStats bad_tau = s;
+  bad_tau.tau_chain = Rgb(0, 0, -inf);
+  EXPECT_STREQ(non_finite_stage(e, phi, bad_tau), "the statistics update (tau, Eq. (4))");
+  // The earliest stage wins when several are bad.
+  EXPECT_STREQ(non_finite_stage(Rgb(nan, 0, 0), Rgb(inf, 0, 0), bad_tau), "the eye pass (emission seen directly)");
 }
 
 }  // namespace

@@ -50,7 +50,6 @@ void trace_eye_pass(const RenderContext& ctx, uint64_t seed, int64_t iteration, 
         if (!ctx.bvh.intersect(ray, &hit)) break;
         const Material& m = ctx.scene.material(hit.triangle);
         Vec3 wo = -ray.d;
-        Vec3 ns = ctx.scene.shading_normal(hit);
         pass.emission[pixel] += beta * emitted_radiance(m, hit.ng, wo);
         if (!m.is_specular()) {
           pass.hit_point_of_pixel[pixel] = int32_t(pass.hit_points.size());
@@ -68,6 +67,7 @@ void trace_eye_pass(const RenderContext& ctx, uint64_t seed, int64_t iteration, 
         }
         if (bounce == max_depth) break;
         Real u_lobe = rng.uniform(), u1 = rng.uniform(), u2 = rng.uniform();
+        Vec3 ns = ctx.scene.shading_normal(hit);  // only a specular bounce reads it
         BsdfSample bs;
         if (!sample_bsdf(m, hit.ng, ns, wo, u_lobe, u1, u2, TransportMode::Radiance, &bs)) break;
         beta = eye_path_throughput_scattered(beta, bs.weight);  // Eq. (7)

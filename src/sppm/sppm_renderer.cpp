@@ -135,13 +135,26 @@ void SppmRenderer::update_statistics(FluxSum sum, double flux_scale) {
 
 // No render writes a non-finite pixel: the first stage that makes one ends
 // the run (exit 1), naming the pixel and the stage.
+const char* non_finite_stage(const Rgb& emission, const Rgb& phi, const SppmPixelStats& s) {
+  // One test for the common case: an inf or NaN among the terms makes their
+  // sum inf or NaN, so a finite sum clears them all at once (a sum that
+  // overflows from finite terms falls through to the stage tests, which
+  // find nothing). Statistics 0.229 to 0.204 ms per UPS iteration (Door
+  // 160x120, 7 interleaved runs).
+  const Rgb& tu = s.tau_uniform;
+  const Rgb& tc = s.tau_chain;
+  const double all = ((emission.r + emission.g + emission.b) + (phi.r + phi.g + phi.b)) +
+                     ((s.R + s.N) + (tu.r + tu.g + tu.b)) + (tc.r + tc.g + tc.b);
+  if (std::isfinite(all)) return nullptr;
+  return !emission.is_finite()                                ? "the eye pass (emission seen directly)"
+         : !phi.is_finite()                                   ? "the photon pass (phi, Eq. (3)/(5))"
+         : !(std::isfinite(s.R) && std::isfinite(s.N))        ? "the statistics update (N, R: Eq. (1), (2)/(13))"
+         : !(tu.is_finite() && tc.is_finite())                ? "the statistics update (tau, Eq. (4))"
+                                                              : nullptr;
+}
+
 void SppmRenderer::check_finite(size_t p, const Rgb& phi) const {
-  const SppmPixelStats& s = pixels_[p];
-  const char* stage = !emission_sum_[p].is_finite()                         ? "the eye pass (emission seen directly)"
-                      : !phi.is_finite()                                    ? "the photon pass (phi, Eq. (3)/(5))"
-                      : !(std::isfinite(s.R) && std::isfinite(s.N))          ? "the statistics update (N, R: Eq. (1), (2)/(13))"
-                      : !(s.tau_uniform.is_finite() && s.tau_chain.is_finite()) ? "the statistics update (tau, Eq. (4))"
-                                                                            : nullptr;
+  const char* stage = non_finite_stage(emission_sum_[p], phi, pixels_[p]);
   if (stage == nullptr) return;
   const size_t w = size_t(ctx_.width);
   throw RunError(ctx_.scene.path + ": pixel (" + std::to_string(p % w) + ", " + std::to_string(p / w) +

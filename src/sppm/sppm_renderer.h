@@ -70,6 +70,11 @@ struct SppmStats {
 // current radius, over both kinds of pass.
 uint64_t visible_paths(const SppmStats& stats);
 
+// The first stage that made one of a pixel's numbers inf or NaN (its
+// directly seen emission, this pass's phi, N and R, the two tau sums), or
+// nullptr when all are finite. SppmRenderer ends the run with it (exit 1).
+const char* non_finite_stage(const Rgb& emission, const Rgb& phi, const SppmPixelStats& s);
+
 class SppmRenderer {
  public:
   SppmRenderer(const RenderContext& ctx, const SppmSettings& settings);
