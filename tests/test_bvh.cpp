@@ -13,20 +13,17 @@
 #include "geometry/triangle_intersect.h"
 #include "math/rng.h"
 #include "synthetic_scenes.h"
+#include "ray_helpers.h"
 
 namespace ps {
 namespace {
+
+using test::bits;
 
 using test::add_triangle;
 using test::Mesh;
 using test::uniform_in_box;
 using test::uniform_on_sphere;
-
-uint32_t bits(Real v) {
-  uint32_t u;
-  std::memcpy(&u, &v, sizeof u);
-  return u;
-}
 
 bool same_bits(const Vec3& a, const Vec3& b) {
   return bits(a.x) == bits(b.x) && bits(a.y) == bits(b.y) && bits(a.z) == bits(b.z);

@@ -14,19 +14,16 @@
 #include "geometry/bvh_wide_slab.h"
 #include "math/rng.h"
 #include "synthetic_scenes.h"
+#include "ray_helpers.h"
 
 namespace ps {
 namespace {
 
+using test::bits;
+
 using test::add_triangle;
 using test::uniform_in_box;
 using test::uniform_on_sphere;
-
-uint32_t bits(Real v) {
-  uint32_t u;
-  std::memcpy(&u, &v, sizeof u);
-  return u;
-}
 
 // A box with corners on a coarse grid (exact coordinates, shared planes
 // between boxes), flat on an axis now and then.

@@ -10,24 +10,18 @@
 #include "binary_files.h"
 #include "io/rays_hits.h"
 #include "util/error.h"
+#include "ray_helpers.h"
 
 namespace ps {
 namespace {
+
+using test::make_ray;
 
 using testing::file_bytes;
 using testing::input_error;
 using testing::write_bytes;
 
 std::string temp_path(const std::string& name) { return ::testing::TempDir() + "photonshoot_rays_hits_" + name; }
-
-Ray make_ray(const Vec3& o, const Vec3& d, Real tmin, Real tmax) {
-  Ray r;
-  r.o = o;
-  r.d = d;
-  r.tmin = tmin;
-  r.tmax = tmax;
-  return r;
-}
 
 TEST(RaysHits, RayRecordBytesAreLittleEndianFloat32) {
   std::string path = temp_path("one.rays");

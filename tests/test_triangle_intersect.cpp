@@ -7,20 +7,14 @@
 #include "geometry/triangle_intersect.h"
 #include "math/rng.h"
 #include "synthetic_scenes.h"
+#include "ray_helpers.h"
 
 namespace ps {
 namespace {
 
-const Triangle kUnit{{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)}};
+using test::make_ray;
 
-Ray make_ray(const Vec3& o, const Vec3& d, Real tmin = 0, Real tmax = kInfinity) {
-  Ray r;
-  r.o = o;
-  r.d = d;
-  r.tmin = tmin;
-  r.tmax = tmax;
-  return r;
-}
+const Triangle kUnit{{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)}};
 
 bool trace(const Ray& ray, const Triangle& tri, TriangleHit* hit) {
   WatertightRay wr;

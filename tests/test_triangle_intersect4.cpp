@@ -11,24 +11,13 @@
 #include "geometry/triangle_intersect.h"
 #include "geometry/triangle_intersect4.h"
 #include "math/rng.h"
+#include "ray_helpers.h"
 
 namespace ps {
 namespace {
 
-Ray make_ray(const Vec3& o, const Vec3& d, Real tmin = 0, Real tmax = kInfinity) {
-  Ray r;
-  r.o = o;
-  r.d = d;
-  r.tmin = tmin;
-  r.tmax = tmax;
-  return r;
-}
-
-uint32_t bits(float x) {
-  uint32_t u;
-  std::memcpy(&u, &x, sizeof u);
-  return u;
-}
+using test::make_ray;
+using test::bits;
 
 struct Tally {
   int lanes = 0, hits = 0, redone = 0;
