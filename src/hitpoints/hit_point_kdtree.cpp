@@ -62,8 +62,11 @@ void HitPointKdTree::finish_build() {
   points_.resize(n);
   in_first_half_.resize(n);
   number_buffer_.resize(n);
-  for (int axis = 0; axis < 3; ++axis) sort_on_axis(axis);
-  build_node(0, uint32_t(n));
+  for (int axis = 0; axis < 3; ++axis) {
+    sort_on_axis(axis);
+    spare_by_axis_[axis].resize(n);
+  }
+  build_node(0, uint32_t(n), 0);
 }
 
 namespace {
@@ -115,14 +118,18 @@ void HitPointKdTree::sort_on_axis(int axis) {
   }
 }
 
-uint32_t HitPointKdTree::build_node(uint32_t begin, uint32_t end) {
+uint32_t HitPointKdTree::build_node(uint32_t begin, uint32_t end, unsigned in_spare) {
+  auto order_of = [&](int axis) -> std::vector<uint32_t>& {
+    return (in_spare >> axis & 1u) ? spare_by_axis_[axis] : by_axis_[axis];
+  };
   uint32_t n = uint32_t(nodes_.size());
   nodes_.emplace_back();
   // The bounds: per axis, the coordinates of the first and last point in that order.
   Vec3 lo, hi;
   for (int axis = 0; axis < 3; ++axis) {
-    lo.*kCoordinates[axis] = input_[by_axis_[axis][begin]].p.*kCoordinates[axis];
-    hi.*kCoordinates[axis] = input_[by_axis_[axis][end - 1]].p.*kCoordinates[axis];
+    const std::vector<uint32_t>& order = order_of(axis);
+    lo.*kCoordinates[axis] = input_[order[begin]].p.*kCoordinates[axis];
+    hi.*kCoordinates[axis] = input_[order[end - 1]].p.*kCoordinates[axis];
   }
   nodes_[n].lo = lo;
   nodes_[n].hi = hi;
@@ -130,11 +137,11 @@ uint32_t HitPointKdTree::build_node(uint32_t begin, uint32_t end) {
   if (end - begin <= kLeafSize) {
     // Points in hit point order, so the visiting order depends on the
     // input alone.
-    auto first = by_axis_[0].begin() + begin, last = by_axis_[0].begin() + end;
-    std::sort(first, last);
+    std::vector<uint32_t>& order = order_of(0);
+    std::sort(order.begin() + begin, order.begin() + end);
     Real r_max = 0;
     for (uint32_t k = begin; k < end; ++k) {
-      points_[k] = input_[by_axis_[0][k]];
+      points_[k] = input_[order[k]];
       r_max = std::max(r_max, points_[k].r);
     }
     nodes_[n].r_max = r_max;
@@ -147,24 +154,28 @@ uint32_t HitPointKdTree::build_node(uint32_t begin, uint32_t end) {
   // other two ranges are split to match, each half kept in its order.
   const int split = max_dimension(hi - lo);
   const uint32_t mid = begin + (end - begin) / 2;
-  const std::vector<uint32_t>& split_order = by_axis_[split];
+  const std::vector<uint32_t>& split_order = order_of(split);
   for (uint32_t k = begin; k < mid; ++k) in_first_half_[split_order[k]] = 1;
   for (uint32_t k = mid; k < end; ++k) in_first_half_[split_order[k]] = 0;
+  // The other two orders are partitioned into their other array (no copy
+  // back: a third of the partition's memory traffic); the split axis's
+  // halves are already in place.
   for (int axis = 0; axis < 3; ++axis) {
     if (axis == split) continue;
-    std::vector<uint32_t>& order = by_axis_[axis];
+    const std::vector<uint32_t>& order = order_of(axis);
+    std::vector<uint32_t>& to = (in_spare >> axis & 1u) ? by_axis_[axis] : spare_by_axis_[axis];
     uint32_t to_first = begin, to_second = mid;
     for (uint32_t k = begin; k < end; ++k) {
       uint32_t j = order[k];
       bool first = in_first_half_[j] != 0;
-      number_buffer_[first ? to_first : to_second] = j;
+      to[first ? to_first : to_second] = j;
       to_first += first;
       to_second += !first;
     }
-    std::copy(number_buffer_.begin() + begin, number_buffer_.begin() + end, order.begin() + begin);
   }
-  build_node(begin, mid);
-  uint32_t second = build_node(mid, end);
+  const unsigned children_in_spare = in_spare ^ (7u & ~(1u << split));
+  build_node(begin, mid, children_in_spare);
+  uint32_t second = build_node(mid, end, children_in_spare);
   // Children were built depth first: the first one follows this node.
   nodes_[n].r_max = std::max(nodes_[n + 1].r_max, nodes_[second].r_max);
   nodes_[n].offset = second;

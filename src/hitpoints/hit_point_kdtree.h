@@ -168,15 +168,19 @@ class HitPointKdTree {
 
   // Builds the subtree over positions [begin, end) of the three orders,
   // writing its points to points_[begin, end), and returns its node index.
-  uint32_t build_node(uint32_t begin, uint32_t end);
+  // Bit `axis` of `in_spare` set: that axis's order of this range is in
+  // spare_by_axis_, not by_axis_ (a split writes the two orders it
+  // partitions into the other array instead of copying them back).
+  uint32_t build_node(uint32_t begin, uint32_t end, unsigned in_spare);
 
   std::vector<Node> nodes_;
   std::vector<Point> points_;
   // The build's working memory, kept for the next build: the points in hit
-  // point order, the three orders, whether a point lies in the first half
-  // of the split being made, and the sort's and partition's buffers.
+  // point order, the three orders and a spare array for each (where a
+  // split partitions them), whether a point lies in the first half of the
+  // split being made, and the sort's buffers.
   std::vector<Point> input_;
-  std::vector<uint32_t> by_axis_[3];
+  std::vector<uint32_t> by_axis_[3], spare_by_axis_[3];
   std::vector<uint8_t> in_first_half_;
   std::vector<uint32_t> keys_, key_buffer_, number_buffer_;
 };
