@@ -58,7 +58,9 @@ TEST(PhotonPathPrefix, NumbersBeyondThePrefixChangeNeitherPathNorPrefix) {
       }
       // The prefix is shorter than all of u for most paths (the last four
       // numbers are never read), and both kinds of ending occur.
-      if (max_depth == 8) EXPECT_GT(shorter, 1000) << name;
+      if (max_depth == 8) {
+        EXPECT_GT(shorter, 1000) << name;
+      }
       EXPECT_GT(ended_by_depth, 0) << name << " max_depth " << max_depth;
     }
   }
@@ -107,7 +109,9 @@ TEST(PhotonPathPrefix, TraceAsksForItsBlocksInOrderAndReadsNothingElse) {
       }
       // A path ended by a miss asks for less (the Cornell box is open; the
       // Door's and the Dark Room's paths end by roulette or max_depth).
-      if (max_depth > 1 && std::string(name) == "cornell") EXPECT_GT(fewer, 0) << name;
+      if (max_depth > 1 && std::string(name) == "cornell") {
+        EXPECT_GT(fewer, 0) << name;
+      }
     }
   }
 }

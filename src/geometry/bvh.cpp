@@ -60,9 +60,9 @@ constexpr int kWideStackSize = (kBvhWidth - 1) * kBvhStackSize + 1;
 // others deferred with their entry distance, which is compared again with
 // the then current tmax when they are taken up (a child entered beyond it
 // would fail its slab test now). Which children are visited first changes
-// no answer (the tie rule above), only the time. `triangles` is read only
-// to prefetch: a pushed child's first cache lines are requested when it is
-// pushed, so that the loads of the node walked first overlap with those of
+// no answer (the tie rule above), only the time. `leaves` (the leaves'
+// data, leaf_start) is read only to prefetch: a pushed child's first cache
+// lines are requested when it is pushed, so that the loads of the node walked first overlap with those of
 // its siblings (8 % more rays per second on the 129K-triangle Cornell, no
 // change on the small scenes).
 template <class VisitLeaf>
@@ -194,12 +194,10 @@ inline const char* leaf_start(const std::vector<TriangleBlock4>& blocks, const s
 }
 
 // The closest hit among the leaves, for rays with r.kz == kz: one triangle
-// at a time in a tree without blocks (kBvhBlockLeavesFrom), 4 at a time
-// with (kBlocks; a template parameter, so that the scalar trees pay
-// nothing for the blocks). A leaf's
-// blocks are tested 4 triangles at a time; all lanes of a block see the
-// tmax of the block's start, which changes no answer: a lane beyond a hit
-// found meanwhile loses to it in `closer`.
+// at a time in a tree without blocks (kBvhBlockLeavesFrom), a block of 4 at
+// a time in a tree with them (kBlocks). All lanes of a block see the tmax
+// of the block's start, which changes no answer: a lane beyond a hit found
+// meanwhile loses to it in `closer`.
 template <int kz, bool kBlocks>
 bool closest_hit(const std::vector<BvhWideNode>& nodes, const std::vector<TriangleBlock4>& blocks,
                  const std::vector<Triangle>& triangles, const std::vector<int32_t>& numbers, const Ray& ray,

@@ -45,8 +45,7 @@ class Builder {
       bounds.grow(items_[i].bounds);
       centroids.grow(items_[i].centroid);
     }
-    int axis = 0;
-    size_t mid = choose_split(begin, end, bounds, centroids, depth, &axis);
+    size_t mid = choose_split(begin, end, bounds, centroids, depth);
     nodes_[index].bounds = bounds;
     if (mid == end) {
       nodes_[index].offset = uint32_t(begin);
@@ -57,7 +56,6 @@ class Builder {
     nodes_.resize(nodes_.size() + 2);  // invalidates references into nodes_: indices only
     nodes_[index].offset = first;
     nodes_[index].count = 0;
-    nodes_[index].axis = uint8_t(axis);
     build(begin, mid, depth + 1, first);
     build(mid, end, depth + 1, first + 1);
   }
@@ -65,12 +63,10 @@ class Builder {
  private:
   // Reorders [begin, end) into two halves and returns where the second
   // starts, or returns `end` to make a leaf.
-  size_t choose_split(size_t begin, size_t end, const Aabb& bounds, const Aabb& centroids, int depth,
-                      int* axis) {
+  size_t choose_split(size_t begin, size_t end, const Aabb& bounds, const Aabb& centroids, int depth) {
     size_t n = end - begin;
     if (n == 1) return end;
     int ax = max_dimension(centroids.extent());
-    *axis = ax;
     Real lo = centroids.lo()[ax];
     Real extent = centroids.hi()[ax] - lo;
     auto first = items_.begin() + std::ptrdiff_t(begin);

@@ -12,13 +12,13 @@
 
 namespace ps {
 
-// 32 bytes: two nodes per 64-byte cache line.
+// 32 bytes: two nodes per 64-byte cache line. The build's output, which
+// the wide tree (bvh_wide.h) is collapsed from; no query walks it.
 struct BvhNode {
   Aabb bounds;
   uint32_t offset = 0;  // leaf: first triangle (tree order); interior: index of the first child (the second follows)
   uint16_t count = 0;   // triangles in a leaf; 0 marks an interior node
-  uint8_t axis = 0;     // interior: split axis (the first child holds the lower centroids; the ray's sign on it orders the walk)
-  uint8_t unused = 0;
+  uint16_t unused = 0;
 };
 static_assert(sizeof(BvhNode) == 32, "BvhNode should stay 32 bytes");
 
@@ -36,7 +36,9 @@ constexpr int kBvhMaxScalarLeafTriangles = 4;
 // (the Dark Room 5 % with cost 4), so they keep those.
 constexpr size_t kBvhBlockLeavesFrom = size_t(1) << 15;  // triangles
 
-// Traversal keeps one deferred node per level, in a fixed stack of this size.
+// The deepest tree the build makes (bvh_build.cpp) and the Bvh accepts;
+// the traversal's stack holds kBvhWidth - 1 deferred children per level
+// of it (bvh.cpp).
 constexpr int kBvhStackSize = 64;
 
 struct BvhTree {

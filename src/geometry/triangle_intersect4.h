@@ -47,7 +47,6 @@ struct TriangleHit4 {
 // made once per ray rather than once per block.
 struct WatertightRay4 {
   __m128 ox, oy, oz, sx, sy, sz;
-  WatertightRay4() = default;
   explicit WatertightRay4(const WatertightRay& r)
       : ox(_mm_set1_ps(r.o[r.kx])),
         oy(_mm_set1_ps(r.o[r.ky])),
