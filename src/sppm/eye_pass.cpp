@@ -16,6 +16,55 @@ namespace {
 // (a ray trapped inside glass would otherwise bounce to max_depth).
 constexpr int kEyeRouletteStart = 3;
 
+// Camera rays made ahead of tracing, per batch (see trace_eye_pass).
+constexpr int kRayBatch = 64;
+
+// Follows pixel `pixel`'s camera ray (rng already past the pixel's jitter)
+// to its hit point, adding the emission met on the way.
+void trace_eye_path(const RenderContext& ctx, uint64_t pixel, int max_depth, Rng* rng_in, Ray* ray_in,
+                    EyePass* out) {
+  EyePass& pass = *out;
+  Rng& rng = *rng_in;
+  Ray& ray = *ray_in;
+  pass.hit_point_of_pixel[pixel] = -1;
+  pass.emission[pixel] = Rgb();
+  Rgb beta(1.0);  // T of Eq. (7), the empty product; W_e = 1 per eye ray (Section 3.1)
+  for (int bounce = 0; bounce <= max_depth; ++bounce) {
+    Hit hit;
+    ++pass.rays;
+    if (!ctx.bvh.intersect(ray, &hit)) break;
+    const Material& m = ctx.scene.material(hit.triangle);
+    Vec3 wo = -ray.d;
+    pass.emission[pixel] += beta * emitted_radiance(m, hit.ng, wo);
+    if (!m.is_specular()) {
+      pass.hit_point_of_pixel[pixel] = int32_t(pass.hit_points.size());
+      // n_g: the gather's facing test (photon_gather.h); the shading
+      // cosine comes with each photon, from where it landed (photon_path.h).
+      // Filled in place: a HitPoint made on the stack and copied was
+      // read back by loads wider than its stores (a stall per pixel).
+      HitPoint& hp = pass.hit_points.emplace_back();
+      hp.p = hit.p;
+      hp.n = face_forward(hit.ng, wo);
+      hp.beta = beta;
+      hp.material = ctx.scene.material_of[size_t(hit.triangle)];
+      hp.pixel = int32_t(pixel);
+      return;
+    }
+    if (bounce == max_depth) return;
+    Real u_lobe = rng.uniform(), u1 = rng.uniform(), u2 = rng.uniform();
+    Vec3 ns = ctx.scene.shading_normal(hit);  // only a specular bounce reads it
+    BsdfSample bs;
+    if (!sample_bsdf(m, hit.ng, ns, wo, u_lobe, u1, u2, TransportMode::Radiance, &bs)) return;
+    beta = eye_path_throughput_scattered(beta, bs.weight);  // Eq. (7)
+    if (bounce + 1 >= kEyeRouletteStart) {
+      double q = std::min(0.95, beta.max());
+      if (!(rng.uniform_double() < q)) return;
+      beta = eye_path_throughput_survived(beta, q);  // Eq. (7), roulette
+    }
+    spawn_ray(hit, bs.wi, &ray);
+  }
+}
+
 }  // namespace
 
 EyePass trace_eye_pass(const RenderContext& ctx, uint64_t seed, int64_t iteration, int max_depth) {
@@ -35,49 +84,22 @@ void trace_eye_pass(const RenderContext& ctx, uint64_t seed, int64_t iteration, 
   pass.rays = 0;
   const uint64_t iteration_seed = mix_seed(seed, uint64_t(iteration));
   const CameraRaster raster = camera_raster(ctx.camera, ctx.width, ctx.height);
+  // Per batch of pixels along a row, every camera ray is made before any
+  // is traced: a ray's divides and square root then overlap the other
+  // rays' instead of each waiting behind the previous pixel's BVH walk
+  // (the same expressions and streams, so the same bits).
+  Rng rngs[kRayBatch];
+  Ray rays[kRayBatch];
   for (int y = 0; y < ctx.height; ++y) {
-    for (int x = 0; x < ctx.width; ++x) {
-      const uint64_t pixel = pixel_stream(x, y, ctx.width);
-      pass.hit_point_of_pixel[pixel] = -1;
-      pass.emission[pixel] = Rgb();
-      Rng rng(iteration_seed, pixel);
-      Real jx = rng.uniform(), jy = rng.uniform();
-      Ray ray = camera_ray(raster, Real(x) + jx, Real(y) + jy);
-      Rgb beta(1.0);  // T of Eq. (7), the empty product; W_e = 1 per eye ray (Section 3.1)
-      for (int bounce = 0; bounce <= max_depth; ++bounce) {
-        Hit hit;
-        ++pass.rays;
-        if (!ctx.bvh.intersect(ray, &hit)) break;
-        const Material& m = ctx.scene.material(hit.triangle);
-        Vec3 wo = -ray.d;
-        pass.emission[pixel] += beta * emitted_radiance(m, hit.ng, wo);
-        if (!m.is_specular()) {
-          pass.hit_point_of_pixel[pixel] = int32_t(pass.hit_points.size());
-          // n_g: the gather's facing test (photon_gather.h); the shading
-          // cosine comes with each photon, from where it landed (photon_path.h).
-          // Filled in place: a HitPoint made on the stack and copied was
-          // read back by loads wider than its stores (a stall per pixel).
-          HitPoint& hp = pass.hit_points.emplace_back();
-          hp.p = hit.p;
-          hp.n = face_forward(hit.ng, wo);
-          hp.beta = beta;
-          hp.material = ctx.scene.material_of[size_t(hit.triangle)];
-          hp.pixel = int32_t(pixel);
-          break;
-        }
-        if (bounce == max_depth) break;
-        Real u_lobe = rng.uniform(), u1 = rng.uniform(), u2 = rng.uniform();
-        Vec3 ns = ctx.scene.shading_normal(hit);  // only a specular bounce reads it
-        BsdfSample bs;
-        if (!sample_bsdf(m, hit.ng, ns, wo, u_lobe, u1, u2, TransportMode::Radiance, &bs)) break;
-        beta = eye_path_throughput_scattered(beta, bs.weight);  // Eq. (7)
-        if (bounce + 1 >= kEyeRouletteStart) {
-          double q = std::min(0.95, beta.max());
-          if (!(rng.uniform_double() < q)) break;
-          beta = eye_path_throughput_survived(beta, q);  // Eq. (7), roulette
-        }
-        spawn_ray(hit, bs.wi, &ray);
+    for (int x0 = 0; x0 < ctx.width; x0 += kRayBatch) {
+      const int count = std::min(kRayBatch, ctx.width - x0);
+      for (int i = 0; i < count; ++i) {
+        rngs[i] = Rng(iteration_seed, pixel_stream(x0 + i, y, ctx.width));
+        Real jx = rngs[i].uniform(), jy = rngs[i].uniform();
+        rays[i] = camera_ray(raster, Real(x0 + i) + jx, Real(y) + jy);
       }
+      for (int i = 0; i < count; ++i)
+        trace_eye_path(ctx, pixel_stream(x0 + i, y, ctx.width), max_depth, &rngs[i], &rays[i], &pass);
     }
   }
 }
