@@ -355,6 +355,34 @@ TEST(HitPointKdTree, VisitingOrderIsTheSpecifiedTree) {
   }
 }
 
+// Every size from one point to a few levels: a root that is a leaf, a
+// node whose halves are both leaves (made straight from its split order),
+// and their mix, each the specified tree with brute force's answers.
+TEST(HitPointKdTree, SmallTreesAreTheSpecifiedTree) {
+  const HitPoints cloud = signed_grid_hit_points(21);
+  for (size_t count = 1; count <= 5 * HitPointKdTree::kLeafSize; ++count) {
+    HitPoints h;
+    h.p.assign(cloud.p.begin(), cloud.p.begin() + count);
+    h.r.assign(cloud.r.begin(), cloud.r.begin() + count);
+    std::vector<uint32_t> all(count), want;
+    for (uint32_t j = 0; j < count; ++j) all[j] = j;
+    size_t nodes = 0;
+    reference_tree(h, all, &want, &nodes);
+    HitPointKdTree tree(h.p, h.r);
+    EXPECT_EQ(tree.node_count(), nodes) << count << " points";
+    std::vector<uint32_t> got;
+    tree.for_each_within(Vec3(0, 0, 0), Real(10), [&](uint32_t j) { got.push_back(j); });
+    EXPECT_EQ(got, want) << count << " points";
+    EXPECT_EQ(tree.max_radius(), *std::max_element(h.r.begin(), h.r.end())) << count << " points";
+    size_t mismatches = 0;
+    for (const Vec3& q : random_queries(h, 22, 200)) {
+      Vec3 shifted = q - Vec3(0.5f, 0.5f, 0.5f);  // the points' box is [-1, 1]^3
+      if (tree_containing(tree, shifted) != brute_containing(h, shifted)) ++mismatches;
+    }
+    EXPECT_EQ(mismatches, 0u) << count << " points";
+  }
+}
+
 TEST(HitPointKdTree, SignedGridMatchesBruteForce) {
   HitPoints h = signed_grid_hit_points(15);
   HitPointKdTree tree(h.p, h.r);

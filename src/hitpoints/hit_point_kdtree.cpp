@@ -61,12 +61,15 @@ void HitPointKdTree::finish_build() {
   nodes_.reserve(4 * n / kLeafSize + 1);
   points_.resize(n);
   in_first_half_.resize(n);
+  leaf_of_.resize(n);
+  leaf_cursor_.clear();
   number_buffer_.resize(n);
   for (int axis = 0; axis < 3; ++axis) {
     sort_on_axis(axis);
     spare_by_axis_[axis].resize(n);
   }
   build_node(0, uint32_t(n), 0);
+  place_points();
 }
 
 namespace {
@@ -122,6 +125,7 @@ uint32_t HitPointKdTree::build_node(uint32_t begin, uint32_t end, unsigned in_sp
   auto order_of = [&](int axis) -> std::vector<uint32_t>& {
     return (in_spare >> axis & 1u) ? spare_by_axis_[axis] : by_axis_[axis];
   };
+  if (end - begin <= kLeafSize) return add_leaf(begin, end, order_of(0));  // the root alone
   uint32_t n = uint32_t(nodes_.size());
   nodes_.emplace_back();
   // The bounds: per axis, the coordinates of the first and last point in that order.
@@ -134,53 +138,83 @@ uint32_t HitPointKdTree::build_node(uint32_t begin, uint32_t end, unsigned in_sp
   nodes_[n].lo = lo;
   nodes_[n].hi = hi;
 
-  if (end - begin <= kLeafSize) {
-    // Points in hit point order, so the visiting order depends on the
-    // input alone.
-    std::vector<uint32_t>& order = order_of(0);
-    std::sort(order.begin() + begin, order.begin() + end);
-    Real r_max = 0;
-    for (uint32_t k = begin; k < end; ++k) {
-      points_[k] = input_[order[k]];
-      r_max = std::max(r_max, points_[k].r);
-    }
-    nodes_[n].r_max = r_max;
-    nodes_[n].offset = begin;
-    nodes_[n].count = end - begin;
-    return n;
-  }
-
-  // Median on the widest axis: the first half of that axis's range. The
-  // other two ranges are split to match, each half kept in its order.
+  // Median on the widest axis: the first half of that axis's range.
   const int split = max_dimension(hi - lo);
   const uint32_t mid = begin + (end - begin) / 2;
   const std::vector<uint32_t>& split_order = order_of(split);
-  for (uint32_t k = begin; k < mid; ++k) in_first_half_[split_order[k]] = 1;
-  for (uint32_t k = mid; k < end; ++k) in_first_half_[split_order[k]] = 0;
-  // The other two orders are partitioned into their other array (no copy
-  // back: a third of the partition's memory traffic); the split axis's
-  // halves are already in place.
-  for (int axis = 0; axis < 3; ++axis) {
-    if (axis == split) continue;
-    const std::vector<uint32_t>& order = order_of(axis);
-    std::vector<uint32_t>& to = (in_spare >> axis & 1u) ? by_axis_[axis] : spare_by_axis_[axis];
-    uint32_t to_first = begin, to_second = mid;
-    for (uint32_t k = begin; k < end; ++k) {
-      uint32_t j = order[k];
-      bool first = in_first_half_[j] != 0;
-      to[first ? to_first : to_second] = j;
-      to_first += first;
-      to_second += !first;
+  uint32_t second;
+  if (end - begin <= 2 * kLeafSize) {
+    // Both halves are leaves, which need no order: their bounds come from
+    // their points once these are in place (finish_build).
+    add_leaf(begin, mid, split_order);
+    second = add_leaf(mid, end, split_order);
+  } else {
+    // The other two ranges are split to match, each half kept in its order.
+    for (uint32_t k = begin; k < mid; ++k) in_first_half_[split_order[k]] = 1;
+    for (uint32_t k = mid; k < end; ++k) in_first_half_[split_order[k]] = 0;
+    // The other two orders are partitioned into their other array (no copy
+    // back: a third of the partition's memory traffic); the split axis's
+    // halves are already in place.
+    for (int axis = 0; axis < 3; ++axis) {
+      if (axis == split) continue;
+      const std::vector<uint32_t>& order = order_of(axis);
+      std::vector<uint32_t>& to = (in_spare >> axis & 1u) ? by_axis_[axis] : spare_by_axis_[axis];
+      uint32_t to_first = begin, to_second = mid;
+      for (uint32_t k = begin; k < end; ++k) {
+        uint32_t j = order[k];
+        bool first = in_first_half_[j] != 0;
+        to[first ? to_first : to_second] = j;
+        to_first += first;
+        to_second += !first;
+      }
     }
+    const unsigned children_in_spare = in_spare ^ (7u & ~(1u << split));
+    build_node(begin, mid, children_in_spare);
+    second = build_node(mid, end, children_in_spare);
   }
-  const unsigned children_in_spare = in_spare ^ (7u & ~(1u << split));
-  build_node(begin, mid, children_in_spare);
-  uint32_t second = build_node(mid, end, children_in_spare);
   // Children were built depth first: the first one follows this node.
-  nodes_[n].r_max = std::max(nodes_[n + 1].r_max, nodes_[second].r_max);
   nodes_[n].offset = second;
   nodes_[n].count = 0;
   return n;
+}
+
+uint32_t HitPointKdTree::add_leaf(uint32_t begin, uint32_t end, const std::vector<uint32_t>& order) {
+  const uint32_t n = uint32_t(nodes_.size());
+  const uint32_t leaf = uint32_t(leaf_cursor_.size());
+  nodes_.emplace_back();
+  nodes_[n].offset = begin;
+  nodes_[n].count = end - begin;
+  leaf_cursor_.push_back(begin);
+  for (uint32_t k = begin; k < end; ++k) leaf_of_[order[k]] = leaf;
+  return n;
+}
+
+void HitPointKdTree::place_points() {
+  // In hit point order, each point to the next place of its leaf: every
+  // leaf's points come out in hit point order, so the visiting order
+  // depends on the input alone (no sort per leaf).
+  for (size_t j = 0; j < input_.size(); ++j) points_[leaf_cursor_[leaf_of_[j]]++] = input_[j];
+  // Children follow their parent, so a backward walk meets them first.
+  for (size_t n = nodes_.size(); n-- > 0;) {
+    Node& node = nodes_[n];
+    if (node.count == 0) {
+      node.r_max = std::max(nodes_[n + 1].r_max, nodes_[node.offset].r_max);
+      continue;
+    }
+    // A leaf's bounds by min and max: the numbers the ends of its orders
+    // would give (a zero's sign aside, which no query can tell).
+    const Point* pts = &points_[node.offset];
+    Vec3 lo = pts[0].p, hi = pts[0].p;
+    Real r_max = 0;
+    for (uint32_t k = 0; k < node.count; ++k) {
+      lo = min(lo, pts[k].p);
+      hi = max(hi, pts[k].p);
+      r_max = std::max(r_max, pts[k].r);
+    }
+    node.lo = lo;
+    node.hi = hi;
+    node.r_max = r_max;
+  }
 }
 
 }  // namespace ps

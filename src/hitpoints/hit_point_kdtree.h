@@ -10,10 +10,13 @@
 // radix sort of the coordinates' bits in hit point order) and keeps each
 // subtree's points in all three orders: a node's bounds are the ends of
 // its ranges, its median split is the first half of one range, and the
-// other two are split by a stable partition, so no node compares points. Every node keeps the bounds of its
-// points and the largest radius r_max in its subtree; a query q reaches
-// into a subtree only if q lies within r_max of those bounds, i.e. inside
-// the bounds inflated by r_max.
+// other two are split by a stable partition, so no node compares points.
+// A node whose halves are leaves splits no order: the leaves are marked,
+// their points placed in one pass in hit point order (no sort per leaf),
+// and their bounds and r_max taken from those points. Every node keeps
+// the bounds of its points and the largest radius r_max in its subtree; a
+// query q reaches into a subtree only if q lies within r_max of those
+// bounds, i.e. inside the bounds inflated by r_max.
 //
 // Containment is the closed ball: q is within r of p when |q - p| <= r, so
 // a point exactly on the radius counts (pbrt's SPPM does the same), and a
@@ -166,22 +169,37 @@ class HitPointKdTree {
   // that axis.
   void sort_on_axis(int axis);
 
-  // Builds the subtree over positions [begin, end) of the three orders,
-  // writing its points to points_[begin, end), and returns its node index.
+  // Builds the subtree over positions [begin, end) of the three orders
+  // (its points go to points_[begin, end) in place_points) and returns its
+  // node index; r_max too waits for place_points.
   // Bit `axis` of `in_spare` set: that axis's order of this range is in
   // spare_by_axis_, not by_axis_ (a split writes the two orders it
   // partitions into the other array instead of copying them back).
+  // A node whose halves hold at most kLeafSize points each makes them
+  // leaves straight from its split axis's order (no partition).
   uint32_t build_node(uint32_t begin, uint32_t end, unsigned in_spare);
+
+  // Appends a leaf over positions [begin, end) of `order` and marks its
+  // points; returns its node index. Its bounds and r_max wait for
+  // place_points.
+  uint32_t add_leaf(uint32_t begin, uint32_t end, const std::vector<uint32_t>& order);
+
+  // Writes every leaf's points to points_ in hit point order, then each
+  // leaf's bounds and r_max from its points and each interior node's r_max
+  // from its children.
+  void place_points();
 
   std::vector<Node> nodes_;
   std::vector<Point> points_;
   // The build's working memory, kept for the next build: the points in hit
   // point order, the three orders and a spare array for each (where a
   // split partitions them), whether a point lies in the first half of the
-  // split being made, and the sort's buffers.
+  // split being made, each point's leaf and each leaf's next free place in
+  // points_, and the sort's buffers.
   std::vector<Point> input_;
   std::vector<uint32_t> by_axis_[3], spare_by_axis_[3];
   std::vector<uint8_t> in_first_half_;
+  std::vector<uint32_t> leaf_of_, leaf_cursor_;
   std::vector<uint32_t> keys_, key_buffer_, number_buffer_;
 };
 
