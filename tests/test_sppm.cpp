@@ -11,6 +11,7 @@
 #include "sppm/photon_gather.h"
 #include "sppm/sppm_renderer.h"
 #include "sppm/uniform_photon_pass.h"
+#include "util/error.h"
 #include "util/share.h"
 
 namespace ps {
@@ -235,6 +236,37 @@ TEST(Sppm, SameSeedGivesBitIdenticalImage) {
 
 namespace ps {
 namespace {
+
+// The guard end to end: a camera close under a tiny lamp of L_e = 1e308
+// sees it in every pixel. Iteration 1's pixels are finite, but their
+// numbers sum to inf (the guard must not take that for a bad pixel);
+// iteration 2's emission sums overflow, and the run ends naming the first
+// pixel and the eye pass. The photons (power 1e308 * 4e-6 * pi) stay finite.
+TEST(Sppm, ANonFinitePixelEndsTheRunNamingTheFirstPixelAndItsStage) {
+  Scene scene;
+  scene.path = "lamp.gltf";
+  uint32_t floor = testing::add_material(scene, diffuse(0.5));
+  uint32_t lamp = testing::add_material(scene, diffuse(0.0, Rgb(1e308)));
+  add_quad(scene, Vec3(-20, 0, -20), Vec3(-20, 0, 20), Vec3(20, 0, 20), Vec3(20, 0, -20), floor);
+  const Real s = Real(1e-3);
+  add_quad(scene, Vec3(-s, 1, -s), Vec3(s, 1, -s), Vec3(s, 1, s), Vec3(-s, 1, s), lamp);
+  Camera camera = look_at(Vec3(0, 1 - s, 0), Vec3(0, 1, 0), Vec3(0, 0, 1), 40);
+  Bvh bvh(scene.triangles, scene.degenerate);
+  EmitterTable emitters = build_emitter_table(scene);
+  RenderContext ctx{scene, bvh, emitters, camera, 8, 8};
+  SppmSettings settings;
+  settings.photons_per_pass = 1000;
+  SppmRenderer r(ctx, settings);
+  r.run_iteration();
+  try {
+    r.run_iteration();
+    ADD_FAILURE() << "iteration 2 should have ended the run";
+  } catch (const RunError& e) {
+    EXPECT_STREQ(e.what(),
+                 "lamp.gltf: pixel (0, 0) became non-finite in the eye pass (emission seen directly) of iteration 2; "
+                 "nothing written");
+  }
+}
 
 // The guard of every SPPM iteration: one sum clears the finite case, and a
 // sum that overflows from finite terms must not be taken for a bad pixel.

@@ -121,31 +121,52 @@ void SppmRenderer::build_maps() {
   stats_.timings.maps += t.seconds();
 }
 
+namespace {
+
+// The guard's one test for the common case: an inf or NaN among the terms
+// makes their sum inf or NaN, so a finite sum clears them all at once (a
+// sum that overflows from finite terms falls through to the stage tests,
+// which find nothing).
+double sum_of_guarded(const Rgb& emission, const Rgb& phi, const SppmPixelStats& s) {
+  const Rgb& tu = s.tau_uniform;
+  const Rgb& tc = s.tau_chain;
+  return ((emission.r + emission.g + emission.b) + (phi.r + phi.g + phi.b)) +
+         ((s.R + s.N) + (tu.r + tu.g + tu.b)) + (tc.r + tc.g + tc.b);
+}
+
+}  // namespace
+
 void SppmRenderer::update_statistics(FluxSum sum, double flux_scale) {
+  auto phi_of = [&](size_t p) {
+    int32_t j = eye_.hit_point_of_pixel[p];
+    return j >= 0 ? sums_.phi[size_t(j)] * flux_scale : Rgb();
+  };
+  // The guard's sums of every pixel added up: a finite total clears the
+  // whole iteration (a call per pixel was most of the loop's time); else
+  // the first pixel that fails its own test ends the run, as if tested
+  // right after its update (no pixel's update reads another's numbers).
+  double all = 0;
   for (size_t p = 0; p < pixels_.size(); ++p) {
     int32_t j = eye_.hit_point_of_pixel[p];
     double M = j >= 0 ? sums_.M[size_t(j)] : 0.0;
-    Rgb phi = j >= 0 ? sums_.phi[size_t(j)] * flux_scale : Rgb();
+    Rgb phi = phi_of(p);
     photons_per_pixel_[p] += M;
     // Eq. (1), (13) or (2), (4).
     update_pixel_statistics(pixels_[p], M, phi, sum, settings_.radius_rule, iteration_, settings_.alpha, R_floor_);
-    check_finite(p, phi);
+    all += sum_of_guarded(emission_sum_[p], phi, pixels_[p]);
   }
+  if (std::isfinite(all)) return;
+  for (size_t p = 0; p < pixels_.size(); ++p) check_finite(p, phi_of(p));
 }
 
 // No render writes a non-finite pixel: the first stage that makes one ends
 // the run (exit 1), naming the pixel and the stage.
 const char* non_finite_stage(const Rgb& emission, const Rgb& phi, const SppmPixelStats& s) {
-  // One test for the common case: an inf or NaN among the terms makes their
-  // sum inf or NaN, so a finite sum clears them all at once (a sum that
-  // overflows from finite terms falls through to the stage tests, which
-  // find nothing). Statistics 0.229 to 0.204 ms per UPS iteration (Door
+  // The sum first: statistics 0.229 to 0.204 ms per UPS iteration (Door
   // 160x120, 7 interleaved runs).
+  if (std::isfinite(sum_of_guarded(emission, phi, s))) return nullptr;
   const Rgb& tu = s.tau_uniform;
   const Rgb& tc = s.tau_chain;
-  const double all = ((emission.r + emission.g + emission.b) + (phi.r + phi.g + phi.b)) +
-                     ((s.R + s.N) + (tu.r + tu.g + tu.b)) + (tc.r + tc.g + tc.b);
-  if (std::isfinite(all)) return nullptr;
   return !emission.is_finite()                                ? "the eye pass (emission seen directly)"
          : !phi.is_finite()                                   ? "the photon pass (phi, Eq. (3)/(5))"
          : !(std::isfinite(s.R) && std::isfinite(s.N))        ? "the statistics update (N, R: Eq. (1), (2)/(13))"
