@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "math/rng.h"
 #include "scene_builders.h"
 #include "sppm/eye_pass.h"
 
@@ -160,6 +161,36 @@ TEST(EyePass, RefilledPassEqualsAFreshOne) {
     }
   }
   EXPECT_LT(fewest, most);  // the case the refill must handle: fewer hit points than last time
+}
+
+// Pixel (x, y)'s camera ray is jittered by the first two numbers of its
+// own stream, whatever the image's width (the pass makes its rays in
+// batches along a row): on a diffuse wall each hit point is exactly where
+// that ray lands, bit for bit, in rows of several batches and a part one.
+TEST(EyePass, EachHitPointIsWhereItsPixelsOwnJitteredRayLands) {
+  Scene scene;
+  uint32_t wall = testing::add_material(scene, diffuse(0.5));
+  add_quad(scene, Vec3(-50, -50, -1), Vec3(50, -50, -1), Vec3(50, 50, -1), Vec3(-50, 50, -1), wall);  // faces +z
+  Camera camera = look_at(Vec3(0, 0, 0), Vec3(0, 0, -1), Vec3(0, 1, 0), 60);
+  Bvh bvh(scene.triangles, scene.degenerate);
+  EmitterTable emitters = build_emitter_table(scene);
+  const int width = 150, height = 3;
+  RenderContext ctx{scene, bvh, emitters, camera, width, height};
+  EyePass pass = trace_eye_pass(ctx, 9, 2, 16);
+  ASSERT_EQ(pass.hit_points.size(), size_t(width * height));
+  const CameraRaster raster = camera_raster(camera, width, height);
+  size_t mismatches = 0;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const uint64_t pixel = pixel_stream(x, y, width);
+      Rng rng(mix_seed(9, 2), pixel);
+      Real jx = rng.uniform(), jy = rng.uniform();
+      Hit hit;
+      ASSERT_TRUE(bvh.intersect(camera_ray(raster, Real(x) + jx, Real(y) + jy), &hit));
+      const HitPoint& hp = pass.hit_points[size_t(pass.hit_point_of_pixel[pixel])];
+      mismatches += !(hp.pixel == int32_t(pixel) && hp.p.x == hit.p.x && hp.p.y == hit.p.y && hp.p.z == hit.p.z);
+    }
+  EXPECT_EQ(mismatches, 0u);
 }
 
 }  // namespace
