@@ -125,6 +125,14 @@ TEST(Mutation, BadArgumentsThrow) {
     EXPECT_THROW(mutate_primary_sample(rng, d, u, out, 2), std::invalid_argument);
     EXPECT_THROW(mutate_primary_sample(rng, d, u, out, 0), std::invalid_argument);
   }
+  // A coordinate outside [0, 1) in what is to move throws before any draw;
+  // after the prefix it is not read.
+  Real bad[3] = {0.1f, 1.0f, 0.2f}, out3[3];
+  Rng before = rng;
+  EXPECT_THROW(mutate_primary_sample(rng, 1.0, bad, out3, 3), std::invalid_argument);
+  EXPECT_THROW(mutate_prefix_and_resample_rest(rng, 1.0, bad, out3, 2, 3), std::invalid_argument);
+  EXPECT_EQ(rng.next_u32(), before.next_u32());
+  EXPECT_NO_THROW(mutate_prefix_and_resample_rest(rng, 1.0, bad, out3, 1, 3));
 }
 
 TEST(Mutation, NoNaNAtTheClampEndsOfD) {
@@ -197,11 +205,11 @@ TEST(Mutation, PrefixMutatedAndTheRestDrawnFresh) {
   mutate_prefix_and_resample_rest(a, d, u, all_a, 5, 5);
   mutate_primary_sample(b, d, u, all_b, 5);
   for (int j = 0; j < 5; ++j) EXPECT_EQ(all_a[j], all_b[j]);
-  // The exponent given once is the same call.
+  // The chain's unchecked moves with the exponent given are the same moves.
   Rng e(46), f(46);
   Real with_d[5], with_exponent[5];
-  mutate_prefix_and_resample_rest(e, d, u, with_d, 3, 5);
-  mutate_prefix_with_exponent(f, mutation_exponent_in_float(d), u, with_exponent, 3, 5);
+  mutate_primary_sample(e, d, u, with_d, 5);
+  move_state_numbers(f, mutation_exponent_in_float(d), u, with_exponent, 5);
   for (int j = 0; j < 5; ++j) EXPECT_EQ(with_d[j], with_exponent[j]);
   EXPECT_EQ(e.next_u32(), f.next_u32());
   Rng c(45), fresh(45);

@@ -165,11 +165,35 @@ TEST(RandomStreams, UniformPassPathsTakeConsecutiveVectorsOfTheDocumentedPassStr
   EXPECT_GT(counted, 0);  // the comparison saw photons
 }
 
+// The chain's numbers as its trace reads them (metropolis/
+// candidate_numbers.h), rebuilt from the notes: number j is made when the
+// trace first asks for it, in index order; below the state's prefix the
+// state's u[j] moved by one 32-bit draw (mutation.h), from it on (and for
+// a uniform candidate, prefix 0) one uniform().
+struct MadeWhenRead final : PrimarySampleSource {
+  Rng& rng;
+  const std::vector<Real>* state;  // null: a uniform candidate
+  size_t prefix;
+  std::vector<Real> u;
+  explicit MadeWhenRead(Rng& r, const std::vector<Real>* s = nullptr, size_t p = 0) : rng(r), state(s), prefix(p) {}
+  const Real* block(int first, int count) override {
+    while (u.size() < size_t(first + count)) {
+      Real v;
+      const size_t j = u.size();
+      mutate_prefix_and_resample_rest(rng, kInitialMutationSize, state ? state->data() + j : nullptr, &v,
+                                      j < prefix ? 1 : 0, 1);
+      u.push_back(v);
+    }
+    return u.data() + first;
+  }
+};
+
 // The chain (rapt, ours): one Rng(mix_seed(seed, tag("chain")), 0) for the
-// whole run. Its first state is the first visible D-vector drawn from it;
-// the first step then draws the next D numbers as its uniform companion y,
-// and (y invisible) mutates the state with the stream's next 3 D outputs
-// and draws U for the acceptance. The state after the step is recorded: its
+// whole run. Its first state is the first visible candidate drawn from it,
+// each candidate one uniform() per number its trace reads; the first step
+// then draws its uniform companion y the same way, and (y invisible)
+// mutates the state, one draw per number the proposal's trace reads, and
+// draws U for the acceptance. The state after the step is recorded: its
 // photons must be the pass's.
 TEST(RandomStreams, ChainStartsFromTheFirstVisibleVectorOfTheDocumentedChainStream) {
   const RenderContext& ctx = cornell().ctx;
@@ -185,29 +209,32 @@ TEST(RandomStreams, ChainStartsFromTheFirstVisibleVectorOfTheDocumentedChainStre
   shooter.run_pass(1, 1, g.eye.hit_points, g.tree, radius, &pass);
 
   Rng rng(mix_seed(7, ascii_tag("chain")), 0);
-  const size_t D = size_t(photon_path_dimension(max_depth));
-  std::vector<Real> x(D), y(D), mutated(D);
   PhotonPath path;
-  auto visible = [&](const std::vector<Real>& u) {
-    trace_photon_path(ctx, u.data(), max_depth, &path);
+  auto trace = [&](MadeWhenRead& numbers) {
+    trace_photon_path(ctx, numbers, max_depth, &path);
     return visible_under_gather_radii(path, g.eye.hit_points, g.tree);
   };
   uint64_t tries = 0;
+  MadeWhenRead x(rng);
   do {
-    for (Real& v : x) v = rng.uniform();
+    x.u.clear();
     ++tries;
-  } while (!visible(x));
+  } while (!trace(x));
   EXPECT_EQ(shooter.counters().initialization_candidates, tries);
-  for (Real& v : y) v = rng.uniform();
-  const std::vector<Real>* state = &x;
-  if (visible(y)) {
-    state = &y;
+  MadeWhenRead y(rng);
+  const std::vector<Real>* state = &x.u;
+  MadeWhenRead mutated(rng, &x.u, x.u.size());
+  if (trace(y)) {
+    state = &y.u;
   } else {
-    mutate_primary_sample(rng, kInitialMutationSize, x.data(), mutated.data(), D);
+    const bool visible = trace(mutated);
     rng.uniform_double();  // the acceptance test: RAPT's F is 0 or 1, so it decides nothing
-    if (visible(mutated)) state = &mutated;
+    if (visible) state = &mutated.u;
   }
-  trace_photon_path(ctx, state->data(), max_depth, &path);
+  MadeWhenRead replay(rng);
+  replay.u = *state;
+  trace_photon_path(ctx, replay, max_depth, &path);
+  ASSERT_EQ(replay.u.size(), state->size());  // the state's trace read only its own numbers
   record_photon_path(path, 1.0, g.eye.hit_points, g.tree, ctx.scene, &rebuilt);
   double counted = 0;
   for (size_t j = 0; j < pass.M.size(); ++j) {

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "math/rng.h"
+#include "metropolis/mutation.h"
 #include "util/error.h"
 
 namespace ps {
@@ -451,8 +452,7 @@ TEST(ReplicaExchangeChain, ProposalMakesOnlyTheNumbersItReads) {
     const ToyPath& after = chain.current();
     ASSERT_EQ(after.used, after.u[0] < 0.3 ? 1u : 2u) << "step " << step;
     Rng replay = before;
-    Real y[D];
-    for (Real& v : y) v = replay.uniform();
+    if (replay.uniform() >= Real(0.3)) replay.uniform();  // y's numbers, made as read too
     if (chain.counters().mutations == counters.mutations) {  // an exchange: one draw for its acceptance
       replay.uniform_double();
     } else {
@@ -478,6 +478,56 @@ TEST(ReplicaExchangeChain, ProposalMakesOnlyTheNumbersItReads) {
   EXPECT_GT(fresh_second, 10);
   EXPECT_GT(moved_second, 10);
   EXPECT_GT(short_proposals, 10);
+}
+
+// The uniform candidate's numbers are made as its evaluation reads them:
+// one uniform() per number read, in index order, none for a number never
+// read (D = 8; the target reads 1, 3 or 6 numbers, the last blocks asked
+// for in one read each, as a photon path's). Checked in initialize and in
+// every step, before the step's other draws: on_uniform sees the generator
+// right after y's evaluation, so the draws y made must be exactly the
+// next y.used uniform() of the stream, equal to y's numbers.
+TEST(ReplicaExchangeChain, UniformCandidateMakesOnlyTheNumbersItReads) {
+  const size_t D = 8;
+  std::vector<size_t> reads;  // u.read() at the end of each evaluation
+  auto eval = [&reads](ToyPath& p, CandidateNumbers& u) {
+    p.F = 0;
+    if (u.read(0, 1)[0] >= 0.4) {
+      const Real* b = u.read(1, 2);
+      if (b[1] >= 0.5) p.F = u.read(3, 3)[2] < 0.5 ? 1.0 : 0.0;
+    }
+    reads.push_back(u.read());
+  };
+  for (ExchangeRule rule : {ExchangeRule::paper, ExchangeRule::mh}) {
+    ReplicaExchangeChain<ToyPath> chain(D, rule);
+    Rng rng(21), replay(21);
+    reads.clear();
+    ASSERT_TRUE(chain.initialize(rng, eval, 1000));
+    ASSERT_GT(reads.size(), 3u);
+    for (size_t k = 0; k + 1 < reads.size(); ++k)
+      for (size_t j = 0; j < reads[k]; ++j) replay.uniform();
+    ASSERT_EQ(chain.current().used, reads.back());  // the first visible candidate, the last evaluated
+    for (size_t j = 0; j < reads.back(); ++j) ASSERT_EQ(chain.current().u[j], replay.uniform()) << "u[" << j << "]";
+    ASSERT_EQ(replay.next_u32(), Rng(rng).next_u32()) << "initialize drew other than one number per number read";
+    size_t seen[D + 1] = {};
+    for (int step = 0; step < 2000; ++step) {
+      Rng before = rng;
+      bool checked = false;
+      chain.step(rng, eval, [&](const ToyPath& y) {
+        Rng expected = before;
+        ASSERT_TRUE(y.used == 1 || y.used == 3 || y.used == 6) << y.used;
+        for (size_t j = 0; j < y.used; ++j) ASSERT_EQ(y.u[j], expected.uniform()) << "step " << step << " u[" << j << "]";
+        ASSERT_EQ(expected.next_u32(), Rng(rng).next_u32()) << "step " << step << ": y drew other than its "
+                                                            << y.used << " numbers";
+        ++seen[y.used];
+        checked = true;
+      });
+      ASSERT_TRUE(checked);
+    }
+    EXPECT_GT(seen[1], 100u);
+    EXPECT_GT(seen[3], 100u);
+    EXPECT_GT(seen[6], 100u);
+  }
 }
 
 // Re-evaluating the state against new hit points re-judges the path it
@@ -688,7 +738,8 @@ TEST(ReplicaExchangeChain, CountersAddUp) {
   }
 }
 
-// The documented draw order: D uniform() for y; then for a visible y one
+// The documented draw order: one uniform() per number y reads (here all D:
+// an eval of the path alone); then for a visible y one
 // uniform_double() (mh) or none (paper); for an invisible y one 32-bit
 // draw per number the proposal reads (here all D: an eval of the path
 // alone) and one uniform_double().

@@ -2,17 +2,19 @@
 // (replica_exchange_chain.h) as its evaluation reads them, and how far it
 // read: the prefix the path decides by (notes/metropolis.md, "Numbers made
 // when read").
-//   made:      numbers already there (a uniform candidate's D fresh draws,
-//              or the state's own, read again when it is re-evaluated
-//              against new hit points); reading past them is a
-//              std::logic_error;
+//   made:      numbers already there (the state's own, read again when it
+//              is re-evaluated against new hit points); reading past them
+//              is a std::logic_error;
+//   fresh:     a uniform candidate's numbers, made when first read:
+//              u[j] = rng.uniform();
 //   mutation:  numbers made when first read: for j below the state's
 //              prefix, u[j] = the state's u[j] moved by the kernel
-//              (mutation.h, mutate_primary_sample's one draw per
-//              coordinate); from the prefix on fresh, u[j] = rng.uniform()
-//              (mutate_prefix_and_resample_rest). A photon path reads its
-//              numbers in order and stops, so the numbers after what the
-//              proposal read are never made and their draws not spent.
+//              (mutation.h, move_state_numbers: mutate_primary_sample's
+//              one draw per coordinate); from the prefix on fresh, u[j] =
+//              rng.uniform() (mutate_prefix_and_resample_rest). A photon
+//              path reads its numbers in order and stops, so the numbers
+//              after what the candidate read are never made and their
+//              draws not spent.
 // Reading u[first .. first + count - 1] makes every number below first +
 // count not made yet, in index order, so the draws follow the indices
 // whatever the order of the reads; read() is how far the evaluation read
@@ -37,6 +39,10 @@ class CandidateNumbers {
   static CandidateNumbers made(Real* u, size_t made, size_t n) {
     return CandidateNumbers(nullptr, 0, nullptr, 0, u, n, std::min(made, n));
   }
+  // Independent uniform numbers, u[j] = rng.uniform() (the companion chain's y).
+  static CandidateNumbers fresh(Rng& rng, Real* u, size_t n) {
+    return CandidateNumbers(&rng, 0.0f, nullptr, 0, u, n, 0);
+  }
   // The state's numbers `from`, of which it read the first from_used, moved with size d.
   static CandidateNumbers mutation(Rng& rng, double d, const Real* from, size_t from_used, Real* u, size_t n) {
     return CandidateNumbers(&rng, mutation_exponent_in_float(d), from, std::min(from_used, n), u, n, 0);
@@ -60,18 +66,21 @@ class CandidateNumbers {
   CandidateNumbers(Rng* rng, float exponent, const Real* from, size_t from_used, Real* u, size_t n, size_t made)
       : rng_(rng), exponent_(exponent), from_(from), from_used_(from_used), u_(u), n_(n), made_(made) {}
 
+  // u[made_ .. end - 1] in index order: the state's moved below its prefix, then fresh.
   void make_until(size_t end) {
     if (!rng_) throw std::logic_error("candidate numbers: reading past the numbers made");
-    const size_t count = end - made_;
-    const size_t moved = from_used_ > made_ ? std::min(from_used_ - made_, count) : 0;
-    mutate_prefix_with_exponent(*rng_, exponent_, from_ + made_, u_ + made_, moved, count);
-    made_ = end;
+    const size_t moved_end = std::min(from_used_, end);  // a fresh candidate has none (from_used_ = 0)
+    if (made_ < moved_end) {
+      move_state_numbers(*rng_, exponent_, from_ + made_, u_ + made_, moved_end - made_);
+      made_ = moved_end;
+    }
+    for (; made_ < end; ++made_) u_[made_] = rng_->uniform();
   }
 
-  Rng* rng_;           // the mutation's; null: nothing more may be made
+  Rng* rng_;           // the mutation's or the fresh candidate's; null: nothing more may be made
   float exponent_;     // the mutation's, mutation_exponent_in_float(d), once per proposal
-  const Real* from_;   // the state's numbers
-  size_t from_used_;   // the state's prefix
+  const Real* from_;   // the state's numbers (a mutation's)
+  size_t from_used_;   // the state's prefix; 0 for a fresh candidate
   Real* u_;
   size_t n_, made_, read_ = 0;
 };

@@ -46,33 +46,36 @@ Real mutate_coordinate(Real u, bool positive, double offset) {
 
 namespace {
 
-void move_coordinates(Rng& rng, float exponent, const Real* u, Real* u_out, size_t n) {
-  for (size_t j = 0; j < n; ++j) {
-    require_unit_coordinate(u[j]);
-    const MutationDraw draw = mutation_draw(rng.next_u32());
-    const double offset = mutation_offset_in_float(draw.xi, exponent);  // in [0, 1)
-    // +/-1 times the offset, not a branch (as in wrapped()): exact, and
-    // u + (-offset) is u - offset.
-    const double sign = 2.0 * double(draw.positive) - 1.0;
-    u_out[j] = wrapped(double(u[j]) + sign * offset);
-  }
+void require_unit_coordinates(const Real* u, size_t n) {
+  for (size_t j = 0; j < n; ++j) require_unit_coordinate(u[j]);
 }
 
 }  // namespace
 
+void move_state_numbers(Rng& rng, float exponent, const Real* u, Real* u_out, size_t n) {
+  for (size_t j = 0; j < n; ++j) {
+    const MutationDraw draw = mutation_draw(rng.next_u32());
+    // +/- the offset by its sign bit, not a branch (as in wrapped()): exact,
+    // and u + (-offset) is u - offset.
+    const float offset = mutation_offset_in_float(draw.xi, exponent);  // in [0, 1)
+    const float signed_offset = bits_to_real(real_to_bits(offset) ^ (draw.positive ? 0u : 0x80000000u));
+    u_out[j] = wrapped(double(u[j]) + double(signed_offset));
+  }
+}
+
 void mutate_primary_sample(Rng& rng, double d, const Real* u, Real* u_out, size_t n) {
-  move_coordinates(rng, mutation_exponent_in_float(d), u, u_out, n);  // checks d
+  const float exponent = mutation_exponent_in_float(d);  // checks d
+  require_unit_coordinates(u, n);
+  move_state_numbers(rng, exponent, u, u_out, n);
 }
 
 void mutate_prefix_and_resample_rest(Rng& rng, double d, const Real* u, Real* u_out, size_t used, size_t n) {
-  mutate_prefix_with_exponent(rng, mutation_exponent_in_float(d), u, u_out, used, n);
-}
-
-void mutate_prefix_with_exponent(Rng& rng, float exponent, const Real* u, Real* u_out, size_t used, size_t n) {
+  const float exponent = mutation_exponent_in_float(d);  // checks d
   if (used > n)
     throw std::invalid_argument("mutation: prefix of " + std::to_string(used) + " coordinates out of " +
                                 std::to_string(n));
-  move_coordinates(rng, exponent, u, u_out, used);
+  require_unit_coordinates(u, used);
+  move_state_numbers(rng, exponent, u, u_out, used);
   for (size_t j = used; j < n; ++j) u_out[j] = rng.uniform();
 }
 

@@ -46,8 +46,15 @@ inline MutationDraw mutation_draw(uint32_t b) { return MutationDraw{(b & 1u) != 
 // Random draws: per coordinate j = 0, 1, ..., n-1 one rng.next_u32(), read
 // by mutation_draw; the offset is mutation_offset_in_float(xi,
 // mutation_exponent_in_float(d)). So a mutation consumes exactly n 32-bit
-// numbers.
+// numbers. Every u[j] outside [0, 1) throws std::invalid_argument, before
+// any draw.
 void mutate_primary_sample(Rng& rng, double d, const Real* u, Real* u_out, size_t n);
+
+// The same moves with the exponent given and u unchecked: the chain's
+// proposal (candidate_numbers.h) moves its state's numbers, which were all
+// made in [0, 1) (rng.uniform() or a move, whose wrap stores [0, 1)), a
+// block at a time; a check per number was a tenth of a move.
+void move_state_numbers(Rng& rng, float exponent, const Real* u, Real* u_out, size_t n);
 
 // The chain's mutation when F reads only a prefix of u (metropolis/
 // replica_exchange_chain.h, notes/metropolis.md, "Coordinates no path
@@ -56,10 +63,5 @@ void mutate_primary_sample(Rng& rng, double d, const Real* u, Real* u_out, size_
 // u, u_out, used), then one 32-bit draw per j = used, ..., n-1, so n in
 // all. used <= n (else std::invalid_argument).
 void mutate_prefix_and_resample_rest(Rng& rng, double d, const Real* u, Real* u_out, size_t used, size_t n);
-
-// The same with exponent = mutation_exponent_in_float(d) given: the
-// chain's proposal computes it once and moves its numbers a block at a
-// time (candidate_numbers.h). The same values and draws.
-void mutate_prefix_with_exponent(Rng& rng, float exponent, const Real* u, Real* u_out, size_t used, size_t n);
 
 }  // namespace ps

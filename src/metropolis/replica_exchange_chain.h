@@ -6,7 +6,7 @@
 // invisible. Readings: notes/equations.md, "Replica exchange".
 //
 // Path is the caller's type with at least
-//   std::vector<Real> u;   // the D primary sample numbers (after used: stale, never read)
+//   std::vector<Real> u;   // the D primary sample numbers (after used: stale or never made, never read)
 //   double F;              // F >= 0, the UNNORMALIZED target (M * U, or RAPT's 0/1 V)
 //   size_t used;           // how many leading numbers u[0..used-1] F read (set by the chain)
 // plus any data the evaluation caches (e.g. the photon deposits), which
@@ -22,7 +22,8 @@
 // are read depends on them only (a photon path reads its numbers in order
 // and stops; photon_path.h). Then under the target the numbers after the
 // prefix are independent and uniform: a mutation's proposal gets fresh
-// ones there, and makes a number only when its evaluation reads it
+// ones there, and a proposal or a uniform candidate makes a number only
+// when its evaluation reads it
 // (notes/metropolis.md, "Coordinates no path reads" and "Numbers made when
 // read", for why this keeps F and leaving them unmoved would not). An
 // eval(Path& p) that takes the path alone reads all D numbers (used = D).
@@ -55,7 +56,10 @@
 //
 // Order of the random draws (all from the one Rng passed in), so a seed
 // gives the same chain bit for bit:
-//   step():       D x rng.uniform() for y.u[0..D-1];
+//   step():       one rng.uniform() per number y's evaluation reads, made
+//                 in index order as it reads (candidate_numbers.h, fresh):
+//                 y.u[0 .. y.used - 1], D of them for an eval of the path
+//                 alone;
 //                 y visible:   mh: one rng.uniform_double() (the acceptance
 //                              test eps < a, drawn even when a = 1);
 //                              paper: none;
@@ -66,8 +70,9 @@
 //                              and xi, mutation.h), from it on one
 //                              uniform(); then one uniform_double() for
 //                              eps < a.
-//   initialize(): per candidate D x rng.uniform(); with resample_count > 1,
-//                 one more uniform_double() after each candidate with F > 0.
+//   initialize(): per candidate one rng.uniform() per number it reads, as
+//                 y's; with resample_count > 1, one more uniform_double()
+//                 after each candidate with F > 0.
 #pragma once
 
 #include <cmath>
@@ -262,8 +267,10 @@ class ReplicaExchangeChain {
 
   template <class Eval>
   void draw_uniform_candidate(Rng& rng, Eval& eval) {
-    for (Real& v : uniform_.u) v = rng.uniform();
-    evaluate(eval, uniform_, CandidateNumbers::made(uniform_.u.data(), dimension_, dimension_));
+    // Made when read, as a proposal's: y's numbers after what it read are
+    // never read, by y or by a later move (notes/metropolis.md, "Numbers
+    // made when read").
+    evaluate(eval, uniform_, CandidateNumbers::fresh(rng, uniform_.u.data(), dimension_));
   }
 
   bool accept_exchange(Rng& rng) {
