@@ -1,5 +1,6 @@
 #include "metropolis/mutation.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -53,13 +54,25 @@ void require_unit_coordinates(const Real* u, size_t n) {
 }  // namespace
 
 void move_state_numbers(Rng& rng, float exponent, const Real* u, Real* u_out, size_t n) {
-  for (size_t j = 0; j < n; ++j) {
-    const MutationDraw draw = mutation_draw(rng.next_u32());
-    // +/- the offset by its sign bit, not a branch (as in wrapped()): exact,
-    // and u + (-offset) is u - offset.
-    const float offset = mutation_offset_in_float(draw.xi, exponent);  // in [0, 1)
-    const float signed_offset = bits_to_real(real_to_bits(offset) ^ (draw.positive ? 0u : 0x80000000u));
-    u_out[j] = wrapped(double(u[j]) + double(signed_offset));
+  // A group at a time: the draws (a serial chain through the generator),
+  // then the offsets (independent powf calls, which overlap), then the
+  // moves: 1.1 points fewer of a Door run's time samples than one number
+  // at a time, for 13 % more instructions in this loop (notes/metropolis.md).
+  constexpr size_t kGroup = 8;
+  for (size_t first = 0; first < n; first += kGroup) {
+    const size_t m = std::min(kGroup, n - first);
+    uint32_t b[kGroup];
+    float offset[kGroup];
+    for (size_t j = 0; j < m; ++j) b[j] = rng.next_u32();
+    for (size_t j = 0; j < m; ++j)
+      offset[j] = mutation_offset_in_float(mutation_draw(b[j]).xi, exponent);  // in [0, 1)
+    for (size_t j = 0; j < m; ++j) {
+      // +/- the offset by its sign bit, not a branch (as in wrapped()):
+      // exact, and u + (-offset) is u - offset.
+      const uint32_t sign = mutation_draw(b[j]).positive ? 0u : 0x80000000u;
+      const float signed_offset = bits_to_real(real_to_bits(offset[j]) ^ sign);
+      u_out[first + j] = wrapped(double(u[first + j]) + double(signed_offset));
+    }
   }
 }
 
