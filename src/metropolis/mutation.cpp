@@ -1,5 +1,6 @@
 #include "metropolis/mutation.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -46,33 +47,48 @@ Real mutate_coordinate(Real u, bool positive, double offset) {
 
 namespace {
 
-void move_coordinates(Rng& rng, float exponent, const Real* u, Real* u_out, size_t n) {
-  for (size_t j = 0; j < n; ++j) {
-    require_unit_coordinate(u[j]);
-    const MutationDraw draw = mutation_draw(rng.next_u32());
-    const double offset = mutation_offset_in_float(draw.xi, exponent);  // in [0, 1)
-    // +/-1 times the offset, not a branch (as in wrapped()): exact, and
-    // u + (-offset) is u - offset.
-    const double sign = 2.0 * double(draw.positive) - 1.0;
-    u_out[j] = wrapped(double(u[j]) + sign * offset);
-  }
+void require_unit_coordinates(const Real* u, size_t n) {
+  for (size_t j = 0; j < n; ++j) require_unit_coordinate(u[j]);
 }
 
 }  // namespace
 
+void move_state_numbers(Rng& rng, float exponent, const Real* u, Real* u_out, size_t n) {
+  // A group at a time: the draws (a serial chain through the generator),
+  // then the offsets (independent powf calls, which overlap), then the
+  // moves: 1.1 points fewer of a Door run's time samples than one number
+  // at a time, for 13 % more instructions in this loop (notes/metropolis.md).
+  constexpr size_t kGroup = 8;
+  for (size_t first = 0; first < n; first += kGroup) {
+    const size_t m = std::min(kGroup, n - first);
+    uint32_t b[kGroup];
+    float offset[kGroup];
+    for (size_t j = 0; j < m; ++j) b[j] = rng.next_u32();
+    for (size_t j = 0; j < m; ++j)
+      offset[j] = mutation_offset_in_float(mutation_draw(b[j]).xi, exponent);  // in [0, 1)
+    for (size_t j = 0; j < m; ++j) {
+      // +/- the offset by its sign bit, not a branch (as in wrapped()):
+      // exact, and u + (-offset) is u - offset.
+      const uint32_t sign = mutation_draw(b[j]).positive ? 0u : 0x80000000u;
+      const float signed_offset = bits_to_real(real_to_bits(offset[j]) ^ sign);
+      u_out[first + j] = wrapped(double(u[first + j]) + double(signed_offset));
+    }
+  }
+}
+
 void mutate_primary_sample(Rng& rng, double d, const Real* u, Real* u_out, size_t n) {
-  move_coordinates(rng, mutation_exponent_in_float(d), u, u_out, n);  // checks d
+  const float exponent = mutation_exponent_in_float(d);  // checks d
+  require_unit_coordinates(u, n);
+  move_state_numbers(rng, exponent, u, u_out, n);
 }
 
 void mutate_prefix_and_resample_rest(Rng& rng, double d, const Real* u, Real* u_out, size_t used, size_t n) {
-  mutate_prefix_with_exponent(rng, mutation_exponent_in_float(d), u, u_out, used, n);
-}
-
-void mutate_prefix_with_exponent(Rng& rng, float exponent, const Real* u, Real* u_out, size_t used, size_t n) {
+  const float exponent = mutation_exponent_in_float(d);  // checks d
   if (used > n)
     throw std::invalid_argument("mutation: prefix of " + std::to_string(used) + " coordinates out of " +
                                 std::to_string(n));
-  move_coordinates(rng, exponent, u, u_out, used);
+  require_unit_coordinates(u, used);
+  move_state_numbers(rng, exponent, u, u_out, used);
   for (size_t j = used; j < n; ++j) u_out[j] = rng.uniform();
 }
 
