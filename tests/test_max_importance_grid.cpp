@@ -4,7 +4,9 @@
 // doubles): the grid must return the very value, not a close one. Random
 // clouds and surfaces, ties, all-zero m, points exactly at the radius,
 // lattices whose points sit on cell boundaries, tiny and huge radii, queries
-// far outside, the empty grid, and the refusals.
+// far outside, the empty grid, and the refusals; and the layout's own
+// cases: in_ball4 against in_ball, m between two floats (the rounded-up
+// copies), padding lanes of partial blocks, buckets shared by many cells.
 #include "hitpoints/max_importance_grid.h"
 
 #include <gtest/gtest.h>
@@ -16,6 +18,7 @@
 #include <vector>
 
 #include "hitpoints/hit_point_kdtree.h"
+#include "hitpoints/in_ball4.h"
 #include "math/rng.h"
 
 namespace ps {
@@ -233,6 +236,109 @@ TEST(MaxImportanceGrid, EqualsBruteForceForZeroTinyAndHugeRadii) {
   grid.build(c.hps, c.m, Real(1));
   EXPECT_EQ(grid.max_facing_within(Vec3(0, 0, Real(1e30)), Vec3(0, 0, 1), 0.0), 0.0);
   EXPECT_EQ(grid.max_facing_within(Vec3(Real(-1e30), 0, 0), Vec3(0, 0, 1), 0.0), 0.0);
+}
+
+// in_ball4 lane by lane against in_ball: random points around q, points at
+// exactly r on each axis and one float beyond, and a NaN lane.
+TEST(MaxImportanceGrid, InBall4EqualsInBall) {
+  Rng rng(4);
+  for (int i = 0; i < 20000; ++i) {
+    const Vec3 q(rng.uniform() * 8 - 4, rng.uniform() * 8 - 4, rng.uniform() * 8 - 4);
+    const Real r = rng.uniform() * 2;
+    float x[4], y[4], z[4];
+    for (int lane = 0; lane < 4; ++lane) {
+      Vec3 p = q + random_unit(rng) * (r * Real(0.8 + 0.4 * rng.uniform()));
+      x[lane] = p.x, y[lane] = p.y, z[lane] = p.z;
+    }
+    const int bits = in_ball4(Ball4(q, r), x, y, z);
+    for (int lane = 0; lane < 4; ++lane)
+      ASSERT_EQ((bits >> lane) & 1, int(in_ball(q, Vec3(x[lane], y[lane], z[lane]), r))) << "query " << i;
+  }
+  const Vec3 q(Real(1.5), Real(-0.75), Real(2));
+  const Real r = Real(0.25);
+  for (int axis = 0; axis < 3; ++axis) {
+    Vec3 at = q, beyond = q;
+    at[axis] += r;
+    beyond[axis] = std::nextafter(at[axis], Real(10));
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const float x[4] = {at.x, beyond.x, nan, q.x}, y[4] = {at.y, beyond.y, q.y, q.y}, z[4] = {at.z, beyond.z, q.z, q.z};
+    EXPECT_EQ(in_ball4(Ball4(q, r), x, y, z), 1 | 8) << "axis " << axis;
+  }
+}
+
+// m values a float cannot tell apart (1 + k 2^-40) with best among them:
+// the blocks' rounded-up copy of m must never prune a point whose m is
+// above best.
+TEST(MaxImportanceGrid, MBetweenTwoFloatsIsNotPruned) {
+  Cloud c;
+  for (int j = 0; j < 40; ++j) {
+    c.hps.push_back(HitPoint{Vec3(Real(j % 5) * Real(0.01), Real(j / 5) * Real(0.01), 0), Vec3(0, 0, 1), Rgb(), 0, j});
+    c.m.push_back(1.0 + double(j % 9) * 0x1p-40);
+  }
+  MaxImportanceGrid grid;
+  grid.build(c.hps, c.m, Real(0.03));
+  for (const HitPoint& hp : c.hps)
+    for (int k = -1; k <= 9; ++k) {
+      const double best = 1.0 + double(k) * 0x1p-40;
+      EXPECT_EQ(grid.max_facing_within(hp.p, Vec3(0, 0, 1), best), brute_force(c.hps, c.m, Real(0.03), hp.p, Vec3(0, 0, 1), best))
+          << "best 1 + " << k << " 2^-40";
+    }
+}
+
+// Groups of 1 to 9 points (partial blocks) of one normal around the
+// origin, every point just outside r of it, queried at the origin with a
+// negative best: a padding lane that counted would answer m = 0. Then one
+// point moved inside r at each position of the group in turn.
+TEST(MaxImportanceGrid, PaddingLanesNeverCount) {
+  const Real r = Real(0.1);
+  for (int n = 1; n <= 9; ++n) {
+    for (int inside = -1; inside < n; ++inside) {
+      Cloud c;
+      for (int j = 0; j < n; ++j) {
+        const Real a = Real(6.2831853) * Real(j) / Real(n);
+        const Real d = j == inside ? r / 2 : r * Real(1.5);
+        c.hps.push_back(HitPoint{Vec3(d * std::cos(a), d * std::sin(a), 0), Vec3(0, 0, 1), Rgb(), 0, j});
+        c.m.push_back(1.0 + double(n - j));  // distinct m
+      }
+      MaxImportanceGrid grid;
+      grid.build(c.hps, c.m, r);
+      const double expected = brute_force(c.hps, c.m, r, Vec3(), Vec3(0, 0, 1), -1.0);
+      EXPECT_EQ(expected, inside < 0 ? -1.0 : c.m[size_t(inside)]);
+      EXPECT_EQ(grid.max_facing_within(Vec3(), Vec3(0, 0, 1), -1.0), expected) << n << " points, inside " << inside;
+    }
+  }
+}
+
+// Points listed cell by cell, so the table is sized by the distinct cells
+// (two buckets per cell): many buckets hold several cells, some several
+// groups of one normal from different cells, and many corners of a query
+// fall in empty buckets.
+TEST(MaxImportanceGrid, EqualsBruteForceWhenCellsShareBuckets) {
+  Rng rng(8);
+  const Real r = Real(0.05);
+  Cloud c;
+  for (int cell = 0; cell < 400; ++cell) {
+    const Vec3 corner(Real(cell % 20) * Real(0.2), Real(cell / 20) * Real(0.2), 0);
+    for (int j = 0; j < 6; ++j) {
+      HitPoint hp;
+      hp.pixel = int(c.hps.size());
+      hp.p = corner + Vec3(rng.uniform() * Real(0.1), rng.uniform() * Real(0.1), rng.uniform() * Real(0.1));
+      hp.n = j % 2 ? Vec3(0, 0, 1) : Vec3(0, 1, 0);
+      c.hps.push_back(hp);
+      c.m.push_back(double(int(rng.uniform() * 50)));
+    }
+  }
+  EXPECT_GT(compare_on_queries(c, r, rng, 4000), 100);
+  MaxImportanceGrid grid;
+  grid.build(c.hps, c.m, r);
+  int raised = 0;
+  for (const HitPoint& hp : c.hps) {  // queries right at the points, facing both normals
+    const Vec3 w = normalize(Vec3(0, 1, 1));
+    const double expected = brute_force(c.hps, c.m, r, hp.p, w, 0.0);
+    ASSERT_EQ(grid.max_facing_within(hp.p, w, 0.0), expected);
+    raised += expected > 0;
+  }
+  EXPECT_GT(raised, 1000);
 }
 
 TEST(MaxImportanceGrid, RefusesBadInput) {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <stdexcept>
 
 #include "hitpoints/hit_point_kdtree.h"
@@ -31,21 +33,46 @@ uint32_t bucket_count_for(size_t cells) {
   return b;
 }
 
+// floor(t) for |t| below 2^62 without a call into libm.
+int64_t floor_index(double t) {
+  const int64_t c = int64_t(t);  // towards zero
+  return c - int64_t(double(c) > t);
+}
+
+// The least float above f, for f finite: a step of the magnitude's bits,
+// which are in the order of its values (std::nextafter is a call into libm).
+float next_up(float f) {
+  if (f == 0) return std::numeric_limits<float>::denorm_min();
+  uint32_t bits;
+  std::memcpy(&bits, &f, sizeof bits);
+  bits = f > 0 ? bits + 1 : bits - 1;
+  std::memcpy(&f, &bits, sizeof f);
+  return f;
+}
+
+// The least float >= x, for x finite.
+float round_up_to_float(double x) {
+  if (x > double(std::numeric_limits<float>::max())) return std::numeric_limits<float>::infinity();
+  if (x < -double(std::numeric_limits<float>::max())) return -std::numeric_limits<float>::max();
+  const float f = float(x);
+  return double(f) >= x ? f : next_up(f);
+}
+
 }  // namespace
 
-uint32_t MaxImportanceGrid::bucket_of(int64_t ix, int64_t iy, int64_t iz) const {
-  // The hash of Teschner et al. (2003), as pbrt's SPPM grid.
-  uint64_t h = (uint64_t(ix) * 73856093u) ^ (uint64_t(iy) * 19349663u) ^ (uint64_t(iz) * 83492791u);
-  return uint32_t(h) & bucket_mask_;
+uint32_t MaxImportanceGrid::hash_term(int64_t i, int axis) {
+  // Modulo 2^32 the same as the 64-bit products truncated.
+  static constexpr uint32_t kPrimes[3] = {73856093u, 19349663u, 83492791u};
+  return uint32_t(uint64_t(i)) * kPrimes[axis];
 }
 
 double MaxImportanceGrid::cell_coordinate(double x, int axis) const { return (x - double(lo_[axis])) * inv_cell_; }
 
-int64_t MaxImportanceGrid::cell_index(double x, int axis) const { return int64_t(std::floor(cell_coordinate(x, axis))); }
+int64_t MaxImportanceGrid::cell_index(double x, int axis) const { return floor_index(cell_coordinate(x, axis)); }
 
 void MaxImportanceGrid::build(const std::vector<HitPoint>& hit_points, const std::vector<double>& m_of_pixel, Real r) {
   if (!(r >= 0) || !std::isfinite(r)) throw std::invalid_argument("max importance grid: radius must be finite and >= 0");
-  points_.clear();
+  size_ = 0;  // empty until the build completes
   r_ = r;
   reach_ = double(r) * kReachFactor + kReachFloor;
   max_m_ = 0;
@@ -65,88 +92,139 @@ void MaxImportanceGrid::build(const std::vector<HitPoint>& hit_points, const std
   double extent = std::max({double(hi_.x) - lo_.x, double(hi_.y) - lo_.y, double(hi_.z) - lo_.z});
   cell_ = std::max(2 * reach_ * kCellFactor, extent / kCellsPerExtent);
   inv_cell_ = 1.0 / cell_;  // cell_ >= 2^-60 > 0
+  for (int a = 0; a < 3; ++a) {
+    query_lo_[a] = -round_up_to_float(-(double(lo_[a]) - reach_));
+    query_hi_[a] = round_up_to_float(double(hi_[a]) + reach_);
+  }
 
   size_t cell_runs = 0;
   int64_t last[3] = {0, 0, 0};
+  point_hash_.resize(hit_points.size());
   for (size_t j = 0; j < hit_points.size(); ++j) {
     const Vec3& p = hit_points[j].p;
     const int64_t c[3] = {cell_index(p.x, 0), cell_index(p.y, 1), cell_index(p.z, 2)};
     cell_runs += j == 0 || c[0] != last[0] || c[1] != last[1] || c[2] != last[2];
     last[0] = c[0], last[1] = c[1], last[2] = c[2];
+    point_hash_[j] = hash_term(c[0], 0) ^ hash_term(c[1], 1) ^ hash_term(c[2], 2);
   }
   const uint32_t buckets = bucket_count_for(cell_runs);
   bucket_mask_ = buckets - 1;
   bucket_start_.assign(size_t(buckets) + 1, 0);
-  point_bucket_.resize(hit_points.size());
-  for (size_t j = 0; j < hit_points.size(); ++j) {
-    const Vec3& p = hit_points[j].p;
-    point_bucket_[j] = bucket_of(cell_index(p.x, 0), cell_index(p.y, 1), cell_index(p.z, 2));
-    ++bucket_start_[point_bucket_[j] + 1];
-  }
+  for (uint32_t h : point_hash_) ++bucket_start_[(h & bucket_mask_) + 1];
   for (uint32_t b = 0; b < buckets; ++b) bucket_start_[b + 1] += bucket_start_[b];
   // Counting sort by bucket (in hit point order), then each bucket by
-  // normal and descending m (std::sort of one input gives one layout), cut
-  // into groups of one normal.
-  points_.resize(hit_points.size());
+  // normal and descending m, cut into groups of one normal.
+  entries_.resize(hit_points.size());
   next_.assign(bucket_start_.begin(), bucket_start_.end() - 1);
-  for (size_t j = 0; j < hit_points.size(); ++j) {
-    const HitPoint& hp = hit_points[j];
-    points_[next_[point_bucket_[j]]++] = Point{hp.p, hp.n, m_of_pixel[size_t(hp.pixel)]};
-  }
-  groups_.clear();
-  group_start_.assign(size_t(buckets) + 1, 0);
+  for (size_t j = 0; j < hit_points.size(); ++j)
+    entries_[next_[point_hash_[j] & bucket_mask_]++] = Entry{m_of_pixel[size_t(hit_points[j].pixel)], uint32_t(j)};
+  occupied_.assign((size_t(buckets) + 63) / 64, 0);
+  group_keys_.clear();
+  group_boxes_.clear();
+  blocks_.clear();
+  m_.clear();
+  group_start_.resize(size_t(buckets) + 1);
+  group_start_[0] = 0;
   for (uint32_t b = 0; b < buckets; ++b) {
-    const uint32_t first = bucket_start_[b], last = bucket_start_[b + 1];
-    std::sort(points_.begin() + first, points_.begin() + last, [](const Point& a, const Point& c) {
-      if (a.n.x != c.n.x) return a.n.x < c.n.x;
-      if (a.n.y != c.n.y) return a.n.y < c.n.y;
-      if (a.n.z != c.n.z) return a.n.z < c.n.z;
-      return a.m > c.m;
-    });
-    for (uint32_t k = first; k < last; ++k) {
-      const Point& pt = points_[k];
-      if (k == first || !(pt.n == groups_.back().n)) {
-        groups_.push_back(Group{pt.n, pt.p, pt.p, pt.m, k, k});
+    const uint32_t first = bucket_start_[b], end = bucket_start_[b + 1];
+    if (first < end) {
+      occupied_[b >> 6] |= uint64_t(1) << (b & 63);
+      sort_bucket(first, end, hit_points);
+      for (uint32_t k = first; k < end;) {
+        const Vec3& n = hit_points[entries_[k].j].n;
+        uint32_t k_end = k + 1;
+        while (k_end < end && hit_points[entries_[k_end].j].n == n) ++k_end;
+        append_group(k, k_end, hit_points);
+        k = k_end;
       }
-      Group& g = groups_.back();
-      g.lo = min(g.lo, pt.p);
-      g.hi = max(g.hi, pt.p);
-      g.end = k + 1;
     }
-    group_start_[b + 1] = uint32_t(groups_.size());
+    group_start_[b + 1] = uint32_t(group_keys_.size());
   }
+  size_ = hit_points.size();
+}
+
+void MaxImportanceGrid::sort_bucket(uint32_t first, uint32_t last, const std::vector<HitPoint>& hit_points) {
+  const auto begin = entries_.begin() + first, end = entries_.begin() + last;
+  const Vec3& n0 = hit_points[begin->j].n;
+  const bool one_normal = std::all_of(begin, end, [&](const Entry& e) { return hit_points[e.j].n == n0; });
+  if (one_normal) {  // most buckets: one wall's piece of a cell
+    std::sort(begin, end, [](const Entry& a, const Entry& c) { return a.m > c.m; });
+    return;
+  }
+  std::sort(begin, end, [&](const Entry& a, const Entry& c) {
+    const Vec3 &na = hit_points[a.j].n, &nc = hit_points[c.j].n;
+    if (na.x != nc.x) return na.x < nc.x;
+    if (na.y != nc.y) return na.y < nc.y;
+    if (na.z != nc.z) return na.z < nc.z;
+    return a.m > c.m;
+  });
+}
+
+void MaxImportanceGrid::append_group(uint32_t first, uint32_t last, const std::vector<HitPoint>& hit_points) {
+  const Vec3& p0 = hit_points[entries_[first].j].p;
+  group_keys_.push_back(GroupKey{round_up_to_float(entries_[first].m), hit_points[entries_[first].j].n});
+  GroupBox g{p0, p0, uint32_t(blocks_.size()), uint32_t(blocks_.size() + (last - first + 3) / 4)};
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  blocks_.resize(g.end, Block{{nan, nan, nan, nan}, {nan, nan, nan, nan}, {nan, nan, nan, nan}, {0, 0, 0, 0}});
+  m_.resize(4 * size_t(g.end), 0.0);
+  for (uint32_t k = first; k < last; ++k) {
+    const uint32_t i = k - first, lane = i % 4;
+    const Vec3& p = hit_points[entries_[k].j].p;
+    Block& block = blocks_[g.begin + i / 4];
+    block.x[lane] = p.x, block.y[lane] = p.y, block.z[lane] = p.z;
+    block.m_up[lane] = round_up_to_float(entries_[k].m);
+    m_[4 * size_t(g.begin) + i] = entries_[k].m;
+    g.lo = min(g.lo, p);
+    g.hi = max(g.hi, p);
+  }
+  group_boxes_.push_back(g);
+}
+
+double MaxImportanceGrid::scan(const GroupBox& g, const Ball4& ball, double best) const {
+  for (uint32_t k = g.begin; k < g.end; ++k) {
+    const Block& block = blocks_[k];
+    if (double(block.m_up[0]) <= best) break;  // descending: no m from here on beats best
+    if (const int within = in_ball4(ball, block.x, block.y, block.z))  // the first is the group's largest m
+      return std::max(best, m_[4 * size_t(k) + size_t(__builtin_ctz(unsigned(within)))]);
+  }
+  return best;
 }
 
 double MaxImportanceGrid::max_facing_within(const Vec3& q, const Vec3& w, double best) const {
-  if (points_.empty() || best >= max_m_) return best;
-  for (int a = 0; a < 3; ++a)  // farther than the reach from the bounds: no point within r
-    if (double(q[a]) < double(lo_[a]) - reach_ || double(q[a]) > double(hi_[a]) + reach_) return best;
-  // Per axis, q's cell and its neighbour on the side of q's nearer face:
-  // the reach is under half a cell, so no point within r lies beyond them.
-  int64_t near[3][2];
+  if (size_ == 0 || best >= max_m_) return best;
+  // Per axis, q's cell and its neighbour on the side of q's nearer face
+  // (the reach is under half a cell, so no point within r lies beyond
+  // them), as their hash terms.
+  // Farther than the reach from the bounds, or NaN: no point within r.
+  if (!(q.x >= query_lo_.x && q.y >= query_lo_.y && q.z >= query_lo_.z && q.x <= query_hi_.x &&
+        q.y <= query_hi_.y && q.z <= query_hi_.z))
+    return best;
+  uint32_t term[3][2];
   for (int a = 0; a < 3; ++a) {
-    double t = cell_coordinate(q[a], a);
-    int64_t c = int64_t(std::floor(t));
-    near[a][0] = t - double(c) < 0.5 ? c - 1 : c;
-    near[a][1] = near[a][0] + 1;
+    const double t = cell_coordinate(q[a], a);
+    const int64_t c = floor_index(t);
+    const int64_t near = c - int64_t(t - double(c) < 0.5);  // no branch: the side is a coin toss
+    term[a][0] = hash_term(near, a);
+    term[a][1] = hash_term(near + 1, a);
   }
-  for (int corner = 0; corner < 8; ++corner) {
-    const uint32_t b = bucket_of(near[0][corner & 1], near[1][(corner >> 1) & 1], near[2][corner >> 2]);
+  const uint32_t xy[4] = {term[0][0] ^ term[1][0], term[0][1] ^ term[1][0], term[0][0] ^ term[1][1],
+                          term[0][1] ^ term[1][1]};
+  const uint32_t corners[8] = {xy[0] ^ term[2][0], xy[1] ^ term[2][0], xy[2] ^ term[2][0], xy[3] ^ term[2][0],
+                               xy[0] ^ term[2][1], xy[1] ^ term[2][1], xy[2] ^ term[2][1], xy[3] ^ term[2][1]};
+  const Ball4 ball(q, r_);
+  for (uint32_t corner : corners) {
+    const uint32_t b = corner & bucket_mask_;
+    if (!occupied(b)) continue;
     for (uint32_t gi = group_start_[b], gend = group_start_[b + 1]; gi < gend; ++gi) {
-      const Group& g = groups_[gi];
-      // One normal: the group's points face w together or not at all. The
-      // nearest point of its bounds passes in_ball if any of its points
-      // does (the kd-tree's pruning argument, hit_point_kdtree.h).
-      if (g.max_m <= best || !(dot(w, g.n) > 0) || !in_ball(q, min(max(q, g.lo), g.hi), r_)) continue;
-      for (uint32_t k = g.begin; k < g.end; ++k) {
-        const Point& pt = points_[k];
-        if (pt.m <= best) break;  // descending: nothing later in the group beats best
-        if (in_ball(q, pt.p, r_)) {
-          best = pt.m;  // the group's largest qualifying m
-          if (best >= max_m_) return best;
-          break;
-        }
-      }
+      const GroupKey& key = group_keys_[gi];
+      // One normal: the group's points face w together or not at all.
+      if (double(key.max_m_up) <= best || !(dot(w, key.n) > 0)) continue;
+      // The nearest point of its bounds passes in_ball if any of its
+      // points does (the kd-tree's pruning argument, hit_point_kdtree.h).
+      const GroupBox& box = group_boxes_[gi];
+      if (!in_ball(q, min(max(q, box.lo), box.hi), r_)) continue;
+      best = scan(box, ball, best);
+      if (best >= max_m_) return best;
     }
   }
   return best;

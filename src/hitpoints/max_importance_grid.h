@@ -15,11 +15,26 @@
 // beat the best so far, or when the nearest point of its bounds fails
 // in_ball() (then every point of it does: float rounding is monotone, the
 // kd-tree's pruning argument). A group's scan stops at its first point
-// within r (no later one is larger) or at the first m <= the best so far.
-// The containment test is in_ball() of the kd-tree and the facing test the
+// within r (no later one is larger) or once the m left cannot beat the
+// best so far. The containment test is in_ball() of the kd-tree (four
+// points at a time by in_ball4, the same bits) and the facing test the
 // deposit rule's, so the set of qualifying points is exactly the brute
 // force's; only points that cannot raise the maximum are skipped, and the
 // maximum of a set does not depend on the order it is taken in.
+//
+// The layout is what a query reads, in few cache lines (on the Door most
+// queries lie outside the points' bounds, and most corners of the rest in
+// empty buckets): the bounds widened by the reach are kept rounded outwards
+// to float, so the first test is six float compares and rejects only
+// queries the exact test rejects; a bit per bucket says whether it holds a
+// point (2 KB for 16K buckets, where their offsets take 64 KB and are read
+// only for occupied ones); a group's m and normal lie apart from its bounds
+// (most groups fail the first two tests); a group's points sit in blocks
+// of four, one cache line each, their coordinates by lane and their m
+// rounded up to float (m_up >= m, so m_up <= best proves m <= best: the
+// pruning stays sound, and the exact double m, kept aside, is read only for
+// the point that answers). A bucket may hold several cells: its groups are
+// all tested, which only costs time.
 //
 // Why 8 cells suffice: in_ball(q, p, r) true implies |q_a - p_a| <= r
 // (1 + 2^-22) per axis, even in float (fl(dx^2) <= fl(|q - p|^2) <= fl(r^2),
@@ -31,14 +46,15 @@
 // where in_ball holds for |q - p| up to about 2^-74 whatever r; the reach is
 // therefore at least 2^-60, and the cell at least the points' extent /
 // 2^20, which bounds the error above and every index. A query farther than
-// the reach from the points' bounds returns at once, so indices stay within
-// about 2^20.
+// the reach from the points' bounds (or with a NaN coordinate) returns at
+// once, so indices stay within about 2^20.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
 #include "hitpoints/hit_point.h"
+#include "hitpoints/in_ball4.h"
 #include "math/vec3.h"
 
 namespace ps {
@@ -59,37 +75,65 @@ class MaxImportanceGrid {
   double max_facing_within(const Vec3& q, const Vec3& w, double best) const;
 
   Real radius() const { return r_; }
-  size_t size() const { return points_.size(); }
+  size_t size() const { return size_; }
 
  private:
-  struct Point {
-    Vec3 p, n;
-    double m;
+  // Four points of one group, coordinates by lane (in_ball4 reads them as
+  // they lie): one cache line. A lane past the group's end has NaN
+  // coordinates, so it is never within r.
+  struct alignas(64) Block {
+    float x[4], y[4], z[4];
+    float m_up[4];  // each point's m rounded towards +inf
   };
-  struct Group {  // a bucket's points of one normal, in descending m
-    Vec3 n, lo, hi;  // the normal, the bounds of the positions
-    double max_m;    // the first point's m
-    uint32_t begin, end;  // into points_
+  // A bucket's points of one normal, in descending m, in two parts: what
+  // rejects most groups (m and the facing test) apart from the rest.
+  struct GroupKey {
+    float max_m_up;  // the first point's m_up
+    Vec3 n;          // the normal
+  };
+  struct GroupBox {
+    Vec3 lo, hi;          // the bounds of the positions
+    uint32_t begin, end;  // into blocks_
   };
 
-  // The bucket of cell (ix, iy, iz).
-  uint32_t bucket_of(int64_t ix, int64_t iy, int64_t iz) const;
+  // The bucket of cell (ix, iy, iz) before the mask: the hash of Teschner
+  // et al. (2003), as pbrt's SPPM grid, on each axis' term apart so that a
+  // query combines its 8 corners from 6 products.
+  static uint32_t hash_term(int64_t i, int axis);
   // Coordinate x along one axis in cell units from the bounds' low corner,
   // and its cell: one computation for q and for the points.
   double cell_coordinate(double x, int axis) const;
   int64_t cell_index(double x, int axis) const;
+  bool occupied(uint32_t bucket) const { return (occupied_[bucket >> 6] >> (bucket & 63)) & 1; }
+  // The scan of one group: max(best, the first point's m within r).
+  double scan(const GroupBox& g, const Ball4& ball, double best) const;
+  // Build steps: each bucket's points sorted by normal and descending m,
+  // then cut into groups and written as blocks.
+  void sort_bucket(uint32_t first, uint32_t last, const std::vector<HitPoint>& hit_points);
+  void append_group(uint32_t first, uint32_t last, const std::vector<HitPoint>& hit_points);
 
   Real r_ = 0;
+  size_t size_ = 0;
   double reach_ = 0;           // r widened for float rounding (see the top)
   double cell_ = 1, inv_cell_ = 1;
   Vec3 lo_, hi_;               // bounds of the points
   double max_m_ = 0;           // the largest m of all: nothing beats it
   uint32_t bucket_mask_ = 0;   // buckets - 1, a power of two minus one
-  std::vector<uint32_t> bucket_start_;  // buckets + 1 offsets into points_
-  std::vector<Point> points_;           // by bucket, then by group
-  std::vector<uint32_t> group_start_;   // buckets + 1 offsets into groups_
-  std::vector<Group> groups_;
-  std::vector<uint32_t> point_bucket_, next_;  // build scratch: each hit point's bucket, fill positions
+  Vec3 query_lo_, query_hi_;   // the bounds widened by the reach, rounded outwards to float
+  std::vector<uint64_t> occupied_;     // a bit per bucket: holds a point
+  std::vector<uint32_t> group_start_;  // buckets + 1 offsets into the groups
+  std::vector<GroupKey> group_keys_;   // by bucket
+  std::vector<GroupBox> group_boxes_;
+  std::vector<Block> blocks_;          // by group
+  std::vector<double> m_;              // the exact m of blocks_[k] lane i at 4 k + i
+  // Build scratch, kept for its memory: each hit point's unmasked bucket,
+  // the bucket offsets and fill positions, the hit points (m, index) by bucket.
+  struct Entry {
+    double m;
+    uint32_t j;
+  };
+  std::vector<uint32_t> point_hash_, bucket_start_, next_;
+  std::vector<Entry> entries_;
 };
 
 }  // namespace ps
