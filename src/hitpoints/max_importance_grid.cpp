@@ -211,10 +211,13 @@ double MaxImportanceGrid::max_facing_within(const Vec3& q, const Vec3& w, double
                           term[0][1] ^ term[1][1]};
   const uint32_t corners[8] = {xy[0] ^ term[2][0], xy[1] ^ term[2][0], xy[2] ^ term[2][0], xy[3] ^ term[2][0],
                                xy[0] ^ term[2][1], xy[1] ^ term[2][1], xy[2] ^ term[2][1], xy[3] ^ term[2][1]};
+  // The occupied corners as bits first: one loop over them, where a test
+  // per corner was a branch the predictor could not learn.
+  uint32_t occupied_corners = 0;
+  for (int k = 0; k < 8; ++k) occupied_corners |= uint32_t(occupied(corners[k] & bucket_mask_)) << k;
   const Ball4 ball(q, r_);
-  for (uint32_t corner : corners) {
-    const uint32_t b = corner & bucket_mask_;
-    if (!occupied(b)) continue;
+  for (; occupied_corners; occupied_corners &= occupied_corners - 1) {
+    const uint32_t b = corners[__builtin_ctz(occupied_corners)] & bucket_mask_;
     for (uint32_t gi = group_start_[b], gend = group_start_[b + 1]; gi < gend; ++gi) {
       const GroupKey& key = group_keys_[gi];
       // One normal: the group's points face w together or not at all.
