@@ -117,7 +117,8 @@ void MaxImportanceGrid::build(const std::vector<HitPoint>& hit_points, const std
   entries_.resize(hit_points.size());
   next_.assign(bucket_start_.begin(), bucket_start_.end() - 1);
   for (size_t j = 0; j < hit_points.size(); ++j)
-    entries_[next_[point_hash_[j] & bucket_mask_]++] = Entry{m_of_pixel[size_t(hit_points[j].pixel)], uint32_t(j)};
+    entries_[next_[point_hash_[j] & bucket_mask_]++] =
+        Entry{hit_points[j].p, hit_points[j].n, m_of_pixel[size_t(hit_points[j].pixel)]};
   occupied_.assign((size_t(buckets) + 63) / 64, 0);
   group_keys_.clear();
   group_boxes_.clear();
@@ -129,12 +130,12 @@ void MaxImportanceGrid::build(const std::vector<HitPoint>& hit_points, const std
     const uint32_t first = bucket_start_[b], end = bucket_start_[b + 1];
     if (first < end) {
       occupied_[b >> 6] |= uint64_t(1) << (b & 63);
-      sort_bucket(first, end, hit_points);
+      sort_bucket(first, end);
       for (uint32_t k = first; k < end;) {
-        const Vec3& n = hit_points[entries_[k].j].n;
+        const Vec3& n = entries_[k].n;
         uint32_t k_end = k + 1;
-        while (k_end < end && hit_points[entries_[k_end].j].n == n) ++k_end;
-        append_group(k, k_end, hit_points);
+        while (k_end < end && entries_[k_end].n == n) ++k_end;
+        append_group(k, k_end);
         k = k_end;
       }
     }
@@ -143,16 +144,16 @@ void MaxImportanceGrid::build(const std::vector<HitPoint>& hit_points, const std
   size_ = hit_points.size();
 }
 
-void MaxImportanceGrid::sort_bucket(uint32_t first, uint32_t last, const std::vector<HitPoint>& hit_points) {
+void MaxImportanceGrid::sort_bucket(uint32_t first, uint32_t last) {
   const auto begin = entries_.begin() + first, end = entries_.begin() + last;
-  const Vec3& n0 = hit_points[begin->j].n;
-  const bool one_normal = std::all_of(begin, end, [&](const Entry& e) { return hit_points[e.j].n == n0; });
+  const Vec3& n0 = begin->n;
+  const bool one_normal = std::all_of(begin, end, [&](const Entry& e) { return e.n == n0; });
   if (one_normal) {  // most buckets: one wall's piece of a cell
     std::sort(begin, end, [](const Entry& a, const Entry& c) { return a.m > c.m; });
     return;
   }
-  std::sort(begin, end, [&](const Entry& a, const Entry& c) {
-    const Vec3 &na = hit_points[a.j].n, &nc = hit_points[c.j].n;
+  std::sort(begin, end, [](const Entry& a, const Entry& c) {
+    const Vec3 &na = a.n, &nc = c.n;
     if (na.x != nc.x) return na.x < nc.x;
     if (na.y != nc.y) return na.y < nc.y;
     if (na.z != nc.z) return na.z < nc.z;
@@ -160,16 +161,16 @@ void MaxImportanceGrid::sort_bucket(uint32_t first, uint32_t last, const std::ve
   });
 }
 
-void MaxImportanceGrid::append_group(uint32_t first, uint32_t last, const std::vector<HitPoint>& hit_points) {
-  const Vec3& p0 = hit_points[entries_[first].j].p;
-  group_keys_.push_back(GroupKey{round_up_to_float(entries_[first].m), hit_points[entries_[first].j].n});
+void MaxImportanceGrid::append_group(uint32_t first, uint32_t last) {
+  const Vec3& p0 = entries_[first].p;
+  group_keys_.push_back(GroupKey{round_up_to_float(entries_[first].m), entries_[first].n});
   GroupBox g{p0, p0, uint32_t(blocks_.size()), uint32_t(blocks_.size() + (last - first + 3) / 4)};
   const float nan = std::numeric_limits<float>::quiet_NaN();
   blocks_.resize(g.end, Block{{nan, nan, nan, nan}, {nan, nan, nan, nan}, {nan, nan, nan, nan}, {0, 0, 0, 0}});
   m_.resize(4 * size_t(g.end), 0.0);
   for (uint32_t k = first; k < last; ++k) {
     const uint32_t i = k - first, lane = i % 4;
-    const Vec3& p = hit_points[entries_[k].j].p;
+    const Vec3& p = entries_[k].p;
     Block& block = blocks_[g.begin + i / 4];
     block.x[lane] = p.x, block.y[lane] = p.y, block.z[lane] = p.z;
     block.m_up[lane] = round_up_to_float(entries_[k].m);

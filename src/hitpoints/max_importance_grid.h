@@ -109,8 +109,8 @@ class MaxImportanceGrid {
   double scan(const GroupBox& g, const Ball4& ball, double best) const;
   // Build steps: each bucket's points sorted by normal and descending m,
   // then cut into groups and written as blocks.
-  void sort_bucket(uint32_t first, uint32_t last, const std::vector<HitPoint>& hit_points);
-  void append_group(uint32_t first, uint32_t last, const std::vector<HitPoint>& hit_points);
+  void sort_bucket(uint32_t first, uint32_t last);
+  void append_group(uint32_t first, uint32_t last);
 
   Real r_ = 0;
   size_t size_ = 0;
@@ -127,10 +127,11 @@ class MaxImportanceGrid {
   std::vector<Block> blocks_;          // by group
   std::vector<double> m_;              // the exact m of blocks_[k] lane i at 4 k + i
   // Build scratch, kept for its memory: each hit point's unmasked bucket,
-  // the bucket offsets and fill positions, the hit points (m, index) by bucket.
+  // the bucket offsets and fill positions, the hit points by bucket (what
+  // the grouping reads of them, in one place).
   struct Entry {
+    Vec3 p, n;
     double m;
-    uint32_t j;
   };
   std::vector<uint32_t> point_hash_, bucket_start_, next_;
   std::vector<Entry> entries_;
