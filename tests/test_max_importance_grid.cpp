@@ -341,6 +341,21 @@ TEST(MaxImportanceGrid, EqualsBruteForceWhenCellsShareBuckets) {
   EXPECT_GT(raised, 1000);
 }
 
+// A build that refuses its input leaves an empty grid, not the old one
+// half overwritten: every query then returns its best, even a negative one.
+TEST(MaxImportanceGrid, RefusedBuildLeavesTheGridEmpty) {
+  Rng rng(3);
+  Cloud c = random_cloud(rng, 200, 7, true);
+  MaxImportanceGrid grid;
+  grid.build(c.hps, c.m, Real(0.3));
+  ASSERT_GT(grid.max_facing_within(c.hps[0].p, c.hps[0].n, -1.0), -1.0);
+  std::vector<double> bad = c.m;
+  bad[150] = -1;  // refused after the first 150 hit points were read
+  EXPECT_THROW(grid.build(c.hps, bad, Real(0.3)), std::invalid_argument);
+  EXPECT_EQ(grid.size(), 0u);
+  for (const HitPoint& hp : c.hps) ASSERT_EQ(grid.max_facing_within(hp.p, hp.n, -1.0), -1.0);
+}
+
 TEST(MaxImportanceGrid, RefusesBadInput) {
   std::vector<HitPoint> hps = {HitPoint{Vec3(0, 0, 0), Vec3(0, 1, 0), Rgb(), 0, 0}};
   MaxImportanceGrid grid;

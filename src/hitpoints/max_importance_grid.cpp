@@ -73,6 +73,7 @@ int64_t MaxImportanceGrid::cell_index(double x, int axis) const { return floor_i
 void MaxImportanceGrid::build(const std::vector<HitPoint>& hit_points, const std::vector<double>& m_of_pixel, Real r) {
   if (!(r >= 0) || !std::isfinite(r)) throw std::invalid_argument("max importance grid: radius must be finite and >= 0");
   size_ = 0;  // empty until the build completes
+  query_lo_ = Vec3(kInfinity, kInfinity, kInfinity), query_hi_ = -query_lo_;
   r_ = r;
   reach_ = double(r) * kReachFactor + kReachFloor;
   max_m_ = 0;
@@ -92,10 +93,6 @@ void MaxImportanceGrid::build(const std::vector<HitPoint>& hit_points, const std
   double extent = std::max({double(hi_.x) - lo_.x, double(hi_.y) - lo_.y, double(hi_.z) - lo_.z});
   cell_ = std::max(2 * reach_ * kCellFactor, extent / kCellsPerExtent);
   inv_cell_ = 1.0 / cell_;  // cell_ >= 2^-60 > 0
-  for (int a = 0; a < 3; ++a) {
-    query_lo_[a] = -round_up_to_float(-(double(lo_[a]) - reach_));
-    query_hi_[a] = round_up_to_float(double(hi_[a]) + reach_);
-  }
 
   size_t cell_runs = 0;
   int64_t last[3] = {0, 0, 0};
@@ -140,6 +137,10 @@ void MaxImportanceGrid::build(const std::vector<HitPoint>& hit_points, const std
       }
     }
     group_start_[b + 1] = uint32_t(group_keys_.size());
+  }
+  for (int a = 0; a < 3; ++a) {
+    query_lo_[a] = -round_up_to_float(-(double(lo_[a]) - reach_));
+    query_hi_[a] = round_up_to_float(double(hi_[a]) + reach_);
   }
   size_ = hit_points.size();
 }
@@ -191,15 +192,10 @@ double MaxImportanceGrid::scan(const GroupBox& g, const Ball4& ball, double best
   return best;
 }
 
-double MaxImportanceGrid::max_facing_within(const Vec3& q, const Vec3& w, double best) const {
-  if (size_ == 0 || best >= max_m_) return best;
+double MaxImportanceGrid::search(const Vec3& q, const Vec3& w, double best) const {
   // Per axis, q's cell and its neighbour on the side of q's nearer face
   // (the reach is under half a cell, so no point within r lies beyond
   // them), as their hash terms.
-  // Farther than the reach from the bounds, or NaN: no point within r.
-  if (!(q.x >= query_lo_.x && q.y >= query_lo_.y && q.z >= query_lo_.z && q.x <= query_hi_.x &&
-        q.y <= query_hi_.y && q.z <= query_hi_.z))
-    return best;
   uint32_t term[3][2];
   for (int a = 0; a < 3; ++a) {
     const double t = cell_coordinate(q[a], a);

@@ -25,8 +25,8 @@
 // The layout is what a query reads, in few cache lines (on the Door most
 // queries lie outside the points' bounds, and most corners of the rest in
 // empty buckets): the bounds widened by the reach are kept rounded outwards
-// to float, so the first test is six float compares and rejects only
-// queries the exact test rejects; a bit per bucket says whether it holds a
+// to float, so the first test, inline in the caller, is six float compares
+// and rejects only queries the exact test rejects; a bit per bucket says whether it holds a
 // point (2 KB for 16K buckets, where their offsets take 64 KB and are read
 // only for occupied ones); a group's m and normal lie apart from its bounds
 // (most groups fail the first two tests); a group's points sit in blocks
@@ -72,7 +72,16 @@ class MaxImportanceGrid {
   // max(best, the largest m_j over hit points j with in_ball(q, p_j, r)
   // and dot(w, n_j) > 0); best itself when there is none. Passing the best
   // of earlier deposits lets the scan skip what cannot beat it.
-  double max_facing_within(const Vec3& q, const Vec3& w, double best) const;
+  // Inline up to the bounds test: most deposits return there (on the Door
+  // 79 %, in the room the camera does not see), without a call.
+  double max_facing_within(const Vec3& q, const Vec3& w, double best) const {
+    // Farther than the reach from the bounds (or NaN, or an empty grid,
+    // whose bounds are empty): no point within r.
+    if (best >= max_m_ || !(q.x >= query_lo_.x && q.y >= query_lo_.y && q.z >= query_lo_.z &&
+                            q.x <= query_hi_.x && q.y <= query_hi_.y && q.z <= query_hi_.z))
+      return best;
+    return search(q, w, best);
+  }
 
   Real radius() const { return r_; }
   size_t size() const { return size_; }
@@ -105,6 +114,8 @@ class MaxImportanceGrid {
   double cell_coordinate(double x, int axis) const;
   int64_t cell_index(double x, int axis) const;
   bool occupied(uint32_t bucket) const { return (occupied_[bucket >> 6] >> (bucket & 63)) & 1; }
+  // max_facing_within for q within the widened bounds.
+  double search(const Vec3& q, const Vec3& w, double best) const;
   // The scan of one group: max(best, the first point's m within r).
   double scan(const GroupBox& g, const Ball4& ball, double best) const;
   // Build steps: each bucket's points sorted by normal and descending m,
@@ -119,7 +130,9 @@ class MaxImportanceGrid {
   Vec3 lo_, hi_;               // bounds of the points
   double max_m_ = 0;           // the largest m of all: nothing beats it
   uint32_t bucket_mask_ = 0;   // buckets - 1, a power of two minus one
-  Vec3 query_lo_, query_hi_;   // the bounds widened by the reach, rounded outwards to float
+  // The bounds widened by the reach, rounded outwards to float; empty
+  // (lo +inf, hi -inf) without points.
+  Vec3 query_lo_{kInfinity, kInfinity, kInfinity}, query_hi_{-kInfinity, -kInfinity, -kInfinity};
   std::vector<uint64_t> occupied_;     // a bit per bucket: holds a point
   std::vector<uint32_t> group_start_;  // buckets + 1 offsets into the groups
   std::vector<GroupKey> group_keys_;   // by bucket
