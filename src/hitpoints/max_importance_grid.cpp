@@ -138,9 +138,11 @@ void MaxImportanceGrid::build(const std::vector<HitPoint>& hit_points, const std
     }
     group_start_[b + 1] = uint32_t(group_keys_.size());
   }
+  // A float q is >= a double d exactly when q >= the least float >= d: the
+  // float test is the double one (header), bit for bit.
   for (int a = 0; a < 3; ++a) {
-    query_lo_[a] = -round_up_to_float(-(double(lo_[a]) - reach_));
-    query_hi_[a] = round_up_to_float(double(hi_[a]) + reach_);
+    query_lo_[a] = round_up_to_float(double(lo_[a]) - reach_);
+    query_hi_[a] = -round_up_to_float(-(double(hi_[a]) + reach_));
   }
   size_ = hit_points.size();
 }

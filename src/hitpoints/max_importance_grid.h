@@ -24,9 +24,10 @@
 //
 // The layout is what a query reads, in few cache lines (on the Door most
 // queries lie outside the points' bounds, and most corners of the rest in
-// empty buckets): the bounds widened by the reach are kept rounded outwards
-// to float, so the first test, inline in the caller, is six float compares
-// and rejects only queries the exact test rejects; a bit per bucket says whether it holds a
+// empty buckets): the bounds widened by the reach are kept as the floats
+// that give a float q the same answer as the double test (the least float
+// >= lo - reach, the largest <= hi + reach), so the first test, inline in
+// the caller, is six float compares; a bit per bucket says whether it holds a
 // point (2 KB for 16K buckets, where their offsets take 64 KB and are read
 // only for occupied ones); a group's m and normal lie apart from its bounds
 // (most groups fail the first two tests); a group's points sit in blocks
@@ -130,8 +131,8 @@ class MaxImportanceGrid {
   Vec3 lo_, hi_;               // bounds of the points
   double max_m_ = 0;           // the largest m of all: nothing beats it
   uint32_t bucket_mask_ = 0;   // buckets - 1, a power of two minus one
-  // The bounds widened by the reach, rounded outwards to float; empty
-  // (lo +inf, hi -inf) without points.
+  // The bounds widened by the reach, rounded inwards to float (the same
+  // test for a float q); empty (lo +inf, hi -inf) without points.
   Vec3 query_lo_{kInfinity, kInfinity, kInfinity}, query_hi_{-kInfinity, -kInfinity, -kInfinity};
   std::vector<uint64_t> occupied_;     // a bit per bucket: holds a point
   std::vector<uint32_t> group_start_;  // buckets + 1 offsets into the groups
