@@ -127,13 +127,16 @@ void MaxImportanceGrid::build(const std::vector<HitPoint>& hit_points, const std
     const uint32_t first = bucket_start_[b], end = bucket_start_[b + 1];
     if (first < end) {
       occupied_[b >> 6] |= uint64_t(1) << (b & 63);
-      sort_bucket(first, end);
-      for (uint32_t k = first; k < end;) {
-        const Vec3& n = entries_[k].n;
-        uint32_t k_end = k + 1;
-        while (k_end < end && entries_[k_end].n == n) ++k_end;
-        append_group(k, k_end);
-        k = k_end;
+      if (sort_bucket(first, end)) {  // one normal: one group
+        append_group(first, end);
+      } else {
+        for (uint32_t k = first; k < end;) {
+          const Vec3& n = entries_[k].n;
+          uint32_t k_end = k + 1;
+          while (k_end < end && entries_[k_end].n == n) ++k_end;
+          append_group(k, k_end);
+          k = k_end;
+        }
       }
     }
     group_start_[b + 1] = uint32_t(group_keys_.size());
@@ -147,13 +150,13 @@ void MaxImportanceGrid::build(const std::vector<HitPoint>& hit_points, const std
   size_ = hit_points.size();
 }
 
-void MaxImportanceGrid::sort_bucket(uint32_t first, uint32_t last) {
+bool MaxImportanceGrid::sort_bucket(uint32_t first, uint32_t last) {
   const auto begin = entries_.begin() + first, end = entries_.begin() + last;
   const Vec3& n0 = begin->n;
   const bool one_normal = std::all_of(begin, end, [&](const Entry& e) { return e.n == n0; });
   if (one_normal) {  // most buckets: one wall's piece of a cell
     std::sort(begin, end, [](const Entry& a, const Entry& c) { return a.m > c.m; });
-    return;
+    return true;
   }
   std::sort(begin, end, [](const Entry& a, const Entry& c) {
     const Vec3 &na = a.n, &nc = c.n;
@@ -162,6 +165,7 @@ void MaxImportanceGrid::sort_bucket(uint32_t first, uint32_t last) {
     if (na.z != nc.z) return na.z < nc.z;
     return a.m > c.m;
   });
+  return false;
 }
 
 void MaxImportanceGrid::append_group(uint32_t first, uint32_t last) {

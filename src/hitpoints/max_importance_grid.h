@@ -119,9 +119,9 @@ class MaxImportanceGrid {
   double search(const Vec3& q, const Vec3& w, double best) const;
   // The scan of one group: max(best, the first point's m within r).
   double scan(const GroupBox& g, const Ball4& ball, double best) const;
-  // Build steps: each bucket's points sorted by normal and descending m,
-  // then cut into groups and written as blocks.
-  void sort_bucket(uint32_t first, uint32_t last);
+  // Build steps: each bucket's points sorted by normal and descending m
+  // (true: they have one normal), then cut into groups and written as blocks.
+  bool sort_bucket(uint32_t first, uint32_t last);
   void append_group(uint32_t first, uint32_t last);
 
   Real r_ = 0;
