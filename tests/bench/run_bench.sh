@@ -45,6 +45,9 @@ done
 echo "== a chain step in UPS paths, and UPS's per-iteration overhead (160x120; issue 13 parts 2 and 3)"
 "$build/bench_sppm" scenes/door.gltf 160 120 12500 4 ours
 "$build/bench_sppm" scenes/darkroom.gltf 160 120 6250 4 ours
+echo "   the same over 20 chain passes (the first chain pass costs about 5 ms more: notes/design.md)"
+"$build/bench_sppm" scenes/door.gltf 160 120 12500 20 ours
+"$build/bench_sppm" scenes/darkroom.gltf 160 120 6250 20 ours
 "$build/bench_sppm" scenes/door.gltf 160 120 12500 10 ups
 echo "== UPS per-iteration overhead outside the photon pass (Door 160x120, 12.5K photons, 40 iterations; issue 13 part 3)"
 overheads=()
