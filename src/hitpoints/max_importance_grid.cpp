@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -39,18 +38,7 @@ int64_t floor_index(double t) {
   return c - int64_t(double(c) > t);
 }
 
-// The least float above f, for f finite: a step of the magnitude's bits,
-// which are in the order of its values (std::nextafter is a call into libm).
-float next_up(float f) {
-  if (f == 0) return std::numeric_limits<float>::denorm_min();
-  uint32_t bits;
-  std::memcpy(&bits, &f, sizeof bits);
-  bits = f > 0 ? bits + 1 : bits - 1;
-  std::memcpy(&f, &bits, sizeof f);
-  return f;
-}
-
-// The least float >= x, for x finite.
+// The least float >= x, for x finite (next_up: math/real.h).
 float round_up_to_float(double x) {
   if (x > double(std::numeric_limits<float>::max())) return std::numeric_limits<float>::infinity();
   if (x < -double(std::numeric_limits<float>::max())) return -std::numeric_limits<float>::max();
