@@ -7,6 +7,10 @@
 // far outside, the empty grid, and the refusals; and the layout's own
 // cases: in_ball4 against in_ball, m between two floats (the rounded-up
 // copies), padding lanes of partial blocks, buckets shared by many cells.
+// The grid's gather (for_each_containing_facing, each hit point with its own
+// radius) against the brute force of Eq. (3)'s rule: every point visited
+// exactly once, none twice, on the same clouds, at the radius, with two
+// corners of a query in one bucket, and in_ball4_own_radii lane by lane.
 #include "hitpoints/max_importance_grid.h"
 
 #include <gtest/gtest.h>
@@ -370,6 +374,158 @@ TEST(MaxImportanceGrid, RefusesBadInput) {
   hps[0].n.y = 1;
   hps[0].p.x = std::numeric_limits<Real>::infinity();
   EXPECT_THROW(grid.build(hps, {1.0}, Real(1)), std::invalid_argument);
+}
+
+// How many times the gather visits each hit point, and the brute force's
+// answer: 1 for j with in_ball(q, p_j, R_j) and dot(w, n_j) > 0, else 0.
+std::vector<int> gather_visits(const MaxImportanceGrid& grid, size_t n, const Vec3& q, const Vec3& w) {
+  std::vector<int> visits(n, 0);
+  grid.for_each_containing_facing(q, w, [&](uint32_t j) { ++visits.at(j); });
+  return visits;
+}
+std::vector<int> brute_force_gather(const std::vector<HitPoint>& hps, const std::vector<Real>& radii, const Vec3& q,
+                                    const Vec3& w) {
+  std::vector<int> visits(hps.size(), 0);
+  for (size_t j = 0; j < hps.size(); ++j) visits[j] = in_ball(q, hps[j].p, radii[j]) && dot(w, hps[j].n) > 0;
+  return visits;
+}
+
+// Gather radii in [0, r]: a quarter exactly r, some 0, the rest uniform.
+std::vector<Real> random_gather_radii(Rng& rng, size_t n, Real r) {
+  std::vector<Real> radii;
+  for (size_t j = 0; j < n; ++j) {
+    const int kind = int(rng.uniform() * 8);
+    radii.push_back(kind < 2 ? r : kind == 2 ? Real(0) : std::min(r, r * rng.uniform()));
+  }
+  return radii;
+}
+
+// Queries as compare_on_queries': near hit points and uniform in a box.
+// Returns how many points the queries found in all.
+int compare_gather_on_queries(const Cloud& c, const std::vector<Real>& radii, Real r, Rng& rng, int queries) {
+  MaxImportanceGrid grid;
+  grid.build(c.hps, c.m, r, radii);
+  int found = 0;
+  for (int i = 0; i < queries; ++i) {
+    Vec3 q;
+    if (i % 2 == 0) {
+      const HitPoint& hp = c.hps[size_t(rng.uniform() * Real(c.hps.size())) % c.hps.size()];
+      q = hp.p + random_unit(rng) * (r * rng.uniform());
+    } else {
+      q = Vec3(rng.uniform() * 5 - 2, rng.uniform() * 4 - 2, rng.uniform() * 8 - 6);
+    }
+    const Vec3 w = random_unit(rng);
+    const std::vector<int> expected = brute_force_gather(c.hps, radii, q, w);
+    const std::vector<int> got = gather_visits(grid, c.hps.size(), q, w);
+    for (size_t j = 0; j < c.hps.size(); ++j) {
+      EXPECT_EQ(got[j], expected[j]) << "query " << i << " hit point " << j << " r " << r;
+      found += expected[j];
+    }
+  }
+  return found;
+}
+
+TEST(MaxImportanceGrid, GatherVisitsExactlyTheBruteForcePointsOnce) {
+  Rng rng(17);
+  for (bool planes : {false, true}) {
+    Cloud c = random_cloud(rng, 2000, 7, planes);
+    for (Real r : {Real(0.02), Real(0.1), Real(0.6)}) {
+      const std::vector<Real> radii = random_gather_radii(rng, c.hps.size(), r);
+      EXPECT_GT(compare_gather_on_queries(c, radii, r, rng, 1500), 200) << "r " << r;
+    }
+  }
+}
+
+// The cell-by-cell cloud of EqualsBruteForceWhenCellsShareBuckets: 800
+// buckets for 400 cells, so some queries' 8 corners fall twice in one
+// bucket, which the gather must scan once.
+TEST(MaxImportanceGrid, GatherVisitsOnceWhenCornersShareABucket) {
+  Rng rng(8);
+  const Real r = Real(0.05);
+  Cloud c;
+  for (int cell = 0; cell < 400; ++cell) {
+    const Vec3 corner(Real(cell % 20) * Real(0.2), Real(cell / 20) * Real(0.2), 0);
+    for (int j = 0; j < 6; ++j) {
+      HitPoint hp;
+      hp.pixel = int(c.hps.size());
+      hp.p = corner + Vec3(rng.uniform() * Real(0.1), rng.uniform() * Real(0.1), rng.uniform() * Real(0.1));
+      hp.n = j % 2 ? Vec3(0, 0, 1) : Vec3(0, 1, 0);
+      c.hps.push_back(hp);
+      c.m.push_back(1.0);
+    }
+  }
+  const std::vector<Real> radii = random_gather_radii(rng, c.hps.size(), r);
+  MaxImportanceGrid grid;
+  grid.build(c.hps, c.m, r, radii);
+  int found = 0;
+  for (const HitPoint& hp : c.hps) {
+    for (const Vec3& d : {Vec3(0, 0, 0), Vec3(r / 2, 0, 0), Vec3(0, -r / 3, r / 2)}) {
+      const Vec3 q = hp.p + d, w = normalize(Vec3(0, 1, 1));
+      const std::vector<int> expected = brute_force_gather(c.hps, radii, q, w);
+      const std::vector<int> got = gather_visits(grid, c.hps.size(), q, w);
+      for (size_t j = 0; j < c.hps.size(); ++j) ASSERT_EQ(got[j], expected[j]) << "hit point " << j;
+      for (int e : expected) found += e;
+    }
+  }
+  EXPECT_GT(found, 3000);
+}
+
+// A point exactly at its own radius counts, one float beyond does not,
+// also when its radius is the grid's r or 0 (a photon landing on it), and
+// a point behind the deposit's direction never does.
+TEST(MaxImportanceGrid, GatherCountsPointsExactlyAtTheirOwnRadius) {
+  const Real r = Real(0.25);
+  const Vec3 q(Real(1.5), Real(-0.75), Real(2));
+  const Vec3 w(0, 0, 1);
+  for (Real own : {r, Real(0.125), Real(0)}) {
+    for (int axis = 0; axis < 3; ++axis) {
+      for (Real sign : {Real(1), Real(-1)}) {
+        Vec3 at = q, beyond = q;
+        at[axis] += sign * own;
+        beyond[axis] = std::nextafter(at[axis], at[axis] + sign);
+        ASSERT_TRUE(in_ball(q, at, own));
+        ASSERT_FALSE(in_ball(q, beyond, own));
+        const std::vector<HitPoint> hps = {HitPoint{at, w, Rgb(), 0, 0}, HitPoint{beyond, w, Rgb(), 0, 1},
+                                           HitPoint{at, -w, Rgb(), 0, 2}};
+        MaxImportanceGrid grid;
+        grid.build(hps, {1.0, 1.0, 1.0}, r, {own, own, own});
+        EXPECT_EQ(gather_visits(grid, 3, q, w), (std::vector<int>{1, 0, 0})) << own << " " << axis << " " << sign;
+        EXPECT_EQ(gather_visits(grid, 3, q, -w), (std::vector<int>{0, 0, 1})) << own << " " << axis << " " << sign;
+      }
+    }
+  }
+}
+
+TEST(MaxImportanceGrid, InBall4OwnRadiiEqualsInBall) {
+  Rng rng(6);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (int i = 0; i < 20000; ++i) {
+    const Vec3 q(rng.uniform(), rng.uniform(), rng.uniform());
+    float x[4], y[4], z[4], r[4];
+    for (int lane = 0; lane < 4; ++lane) {
+      r[lane] = Real(0.3) * rng.uniform();
+      const Vec3 p = i % 5 == 0 ? q + Vec3(lane == 0 ? r[lane] : 0, lane == 1 ? -r[lane] : 0, lane == 2 ? r[lane] : 0)
+                                : q + random_unit(rng) * (Real(0.4) * rng.uniform());
+      x[lane] = p.x, y[lane] = p.y, z[lane] = p.z;
+    }
+    if (i % 7 == 0) y[i % 4] = nan;
+    const int got = in_ball4_own_radii(Ball4(q, Real(1)), x, y, z, r);
+    for (int lane = 0; lane < 4; ++lane)
+      ASSERT_EQ((got >> lane) & 1, int(in_ball(q, Vec3(x[lane], y[lane], z[lane]), r[lane]))) << i << " " << lane;
+  }
+}
+
+TEST(MaxImportanceGrid, RefusesGatherRadiiOutsideZeroToR) {
+  const std::vector<HitPoint> hps = {HitPoint{Vec3(0, 0, 0), Vec3(0, 1, 0), Rgb(), 0, 0},
+                                     HitPoint{Vec3(Real(0.1), 0, 0), Vec3(0, 1, 0), Rgb(), 0, 1}};
+  MaxImportanceGrid grid;
+  grid.build(hps, {1.0, 2.0}, Real(0.5), {Real(0.5), Real(0.2)});
+  ASSERT_EQ(gather_visits(grid, 2, Vec3(), Vec3(0, 1, 0)), (std::vector<int>{1, 1}));
+  for (Real bad : {std::nextafter(Real(0.5), Real(1)), Real(-0.01), std::numeric_limits<Real>::quiet_NaN()}) {
+    EXPECT_THROW(grid.build(hps, {1.0, 2.0}, Real(0.5), {Real(0.2), bad}), std::invalid_argument) << bad;
+    EXPECT_EQ(gather_visits(grid, 2, Vec3(), Vec3(0, 1, 0)), (std::vector<int>{0, 0}));  // left empty
+  }
+  EXPECT_THROW(grid.build(hps, {1.0, 2.0}, Real(0.5), {Real(0.2)}), std::invalid_argument);
 }
 
 }  // namespace

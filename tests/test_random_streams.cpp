@@ -206,7 +206,7 @@ TEST(RandomStreams, ChainStartsFromTheFirstVisibleVectorOfTheDocumentedChainStre
   PhotonSums pass, rebuilt;
   pass.reset(g.eye.hit_points.size());
   rebuilt.reset(g.eye.hit_points.size());
-  shooter.run_pass(1, 1, g.eye.hit_points, g.tree, radius, &pass);
+  shooter.run_pass(1, 1, g.eye.hit_points, std::vector<Real>(g.eye.hit_points.size(), radius), g.tree, radius, &pass);
 
   Rng rng(mix_seed(7, ascii_tag("chain")), 0);
   PhotonPath path;

@@ -28,13 +28,25 @@ struct Ball4 {
       : qx(_mm_set1_ps(q.x)), qy(_mm_set1_ps(q.y)), qz(_mm_set1_ps(q.z)), r2(_mm_set1_ps(r * r)) {}
 };
 
-// Bit i set when in_ball(q, (x[i], y[i], z[i]), r).
-inline int in_ball4(const Ball4& b, const float* x, const float* y, const float* z) {
+// length_squared(q - p) of the four points, as in_ball computes it.
+inline __m128 squared_distances4(const Ball4& b, const float* x, const float* y, const float* z) {
   const __m128 dx = _mm_sub_ps(b.qx, _mm_loadu_ps(x));
   const __m128 dy = _mm_sub_ps(b.qy, _mm_loadu_ps(y));
   const __m128 dz = _mm_sub_ps(b.qz, _mm_loadu_ps(z));
-  const __m128 d2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
-  return _mm_movemask_ps(_mm_cmple_ps(d2, b.r2));
+  return _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
+}
+
+// Bit i set when in_ball(q, (x[i], y[i], z[i]), r).
+inline int in_ball4(const Ball4& b, const float* x, const float* y, const float* z) {
+  return _mm_movemask_ps(_mm_cmple_ps(squared_distances4(b, x, y, z), b.r2));
+}
+
+// Bit i set when in_ball(q, (x[i], y[i], z[i]), r[i]): each point its own
+// radius (an SPPM gather radius), r[i] * r[i] in float as in_ball's r * r;
+// b's own r is not used.
+inline int in_ball4_own_radii(const Ball4& b, const float* x, const float* y, const float* z, const float* r) {
+  const __m128 radii = _mm_loadu_ps(r);
+  return _mm_movemask_ps(_mm_cmple_ps(squared_distances4(b, x, y, z), _mm_mul_ps(radii, radii)));
 }
 
 }  // namespace ps

@@ -32,12 +32,6 @@ uint32_t bucket_count_for(size_t cells) {
   return b;
 }
 
-// floor(t) for |t| below 2^62 without a call into libm.
-int64_t floor_index(double t) {
-  const int64_t c = int64_t(t);  // towards zero
-  return c - int64_t(double(c) > t);
-}
-
 // The least float >= x, for x finite (next_up: math/real.h).
 float round_up_to_float(double x) {
   if (x > double(std::numeric_limits<float>::max())) return std::numeric_limits<float>::infinity();
@@ -48,20 +42,17 @@ float round_up_to_float(double x) {
 
 }  // namespace
 
-uint32_t MaxImportanceGrid::hash_term(int64_t i, int axis) {
-  // Modulo 2^32 the same as the 64-bit products truncated.
-  static constexpr uint32_t kPrimes[3] = {73856093u, 19349663u, 83492791u};
-  return uint32_t(uint64_t(i)) * kPrimes[axis];
+void MaxImportanceGrid::build(const std::vector<HitPoint>& hit_points, const std::vector<double>& m_of_pixel, Real r) {
+  build(hit_points, m_of_pixel, r, std::vector<Real>(hit_points.size(), Real(0)));
 }
 
-double MaxImportanceGrid::cell_coordinate(double x, int axis) const { return (x - double(lo_[axis])) * inv_cell_; }
-
-int64_t MaxImportanceGrid::cell_index(double x, int axis) const { return floor_index(cell_coordinate(x, axis)); }
-
-void MaxImportanceGrid::build(const std::vector<HitPoint>& hit_points, const std::vector<double>& m_of_pixel, Real r) {
-  if (!(r >= 0) || !std::isfinite(r)) throw std::invalid_argument("max importance grid: radius must be finite and >= 0");
+void MaxImportanceGrid::build(const std::vector<HitPoint>& hit_points, const std::vector<double>& m_of_pixel, Real r,
+                              const std::vector<Real>& gather_radii) {
   size_ = 0;  // empty until the build completes
   query_lo_ = Vec3(kInfinity, kInfinity, kInfinity), query_hi_ = -query_lo_;
+  if (!(r >= 0) || !std::isfinite(r)) throw std::invalid_argument("max importance grid: radius must be finite and >= 0");
+  if (gather_radii.size() != hit_points.size())
+    throw std::invalid_argument("max importance grid: one gather radius per hit point is needed");
   r_ = r;
   reach_ = double(r) * kReachFactor + kReachFloor;
   max_m_ = 0;
@@ -74,6 +65,9 @@ void MaxImportanceGrid::build(const std::vector<HitPoint>& hit_points, const std
       throw std::invalid_argument("max importance grid: a hit point's pixel lies outside the map");
     double m = m_of_pixel[size_t(hp.pixel)];
     if (!(m >= 0) || !std::isfinite(m)) throw std::invalid_argument("max importance grid: m must be finite and >= 0");
+    // Within r, a point within its gather radius lies in the 8 cells (header).
+    if (!(gather_radii[j] >= 0 && gather_radii[j] <= r))
+      throw std::invalid_argument("max importance grid: a gather radius lies outside [0, r]");
     lo_ = j == 0 ? hp.p : min(lo_, hp.p);
     hi_ = j == 0 ? hp.p : max(hi_, hp.p);
     max_m_ = std::max(max_m_, m);
@@ -103,11 +97,13 @@ void MaxImportanceGrid::build(const std::vector<HitPoint>& hit_points, const std
   next_.assign(bucket_start_.begin(), bucket_start_.end() - 1);
   for (size_t j = 0; j < hit_points.size(); ++j)
     entries_[next_[point_hash_[j] & bucket_mask_]++] =
-        Entry{hit_points[j].p, hit_points[j].n, m_of_pixel[size_t(hit_points[j].pixel)]};
+        Entry{hit_points[j].p, hit_points[j].n, m_of_pixel[size_t(hit_points[j].pixel)], gather_radii[j], uint32_t(j)};
   occupied_.assign((size_t(buckets) + 63) / 64, 0);
   group_keys_.clear();
   group_boxes_.clear();
   blocks_.clear();
+  gather_.clear();
+  group_radius_.clear();
   m_.clear();
   group_start_.resize(size_t(buckets) + 1);
   group_start_[0] = 0;
@@ -162,18 +158,24 @@ void MaxImportanceGrid::append_group(uint32_t first, uint32_t last) {
   GroupBox g{p0, p0, uint32_t(blocks_.size()), uint32_t(blocks_.size() + (last - first + 3) / 4)};
   const float nan = std::numeric_limits<float>::quiet_NaN();
   blocks_.resize(g.end, Block{{nan, nan, nan, nan}, {nan, nan, nan, nan}, {nan, nan, nan, nan}, {0, 0, 0, 0}});
+  gather_.resize(g.end, GatherLanes{{0, 0, 0, 0}, {0, 0, 0, 0}});
   m_.resize(4 * size_t(g.end), 0.0);
+  float radius = 0;
   for (uint32_t k = first; k < last; ++k) {
     const uint32_t i = k - first, lane = i % 4;
-    const Vec3& p = entries_[k].p;
+    const Entry& e = entries_[k];
     Block& block = blocks_[g.begin + i / 4];
-    block.x[lane] = p.x, block.y[lane] = p.y, block.z[lane] = p.z;
-    block.m_up[lane] = round_up_to_float(entries_[k].m);
-    m_[4 * size_t(g.begin) + i] = entries_[k].m;
-    g.lo = min(g.lo, p);
-    g.hi = max(g.hi, p);
+    block.x[lane] = e.p.x, block.y[lane] = e.p.y, block.z[lane] = e.p.z;
+    block.m_up[lane] = round_up_to_float(e.m);
+    gather_[g.begin + i / 4].r[lane] = e.r;
+    gather_[g.begin + i / 4].hit_point[lane] = e.hit_point;
+    m_[4 * size_t(g.begin) + i] = e.m;
+    g.lo = min(g.lo, e.p);
+    g.hi = max(g.hi, e.p);
+    radius = std::max(radius, e.r);
   }
   group_boxes_.push_back(g);
+  group_radius_.push_back(radius);
 }
 
 double MaxImportanceGrid::scan(const GroupBox& g, const Ball4& ball, double best) const {
@@ -187,28 +189,11 @@ double MaxImportanceGrid::scan(const GroupBox& g, const Ball4& ball, double best
 }
 
 double MaxImportanceGrid::search(const Vec3& q, const Vec3& w, double best) const {
-  // Per axis, q's cell and its neighbour on the side of q's nearer face
-  // (the reach is under half a cell, so no point within r lies beyond
-  // them), as their hash terms.
-  uint32_t term[3][2];
-  for (int a = 0; a < 3; ++a) {
-    const double t = cell_coordinate(q[a], a);
-    const int64_t c = floor_index(t);
-    const int64_t near = c - int64_t(t - double(c) < 0.5);  // no branch: the side is a coin toss
-    term[a][0] = hash_term(near, a);
-    term[a][1] = hash_term(near + 1, a);
-  }
-  const uint32_t xy[4] = {term[0][0] ^ term[1][0], term[0][1] ^ term[1][0], term[0][0] ^ term[1][1],
-                          term[0][1] ^ term[1][1]};
-  const uint32_t corners[8] = {xy[0] ^ term[2][0], xy[1] ^ term[2][0], xy[2] ^ term[2][0], xy[3] ^ term[2][0],
-                               xy[0] ^ term[2][1], xy[1] ^ term[2][1], xy[2] ^ term[2][1], xy[3] ^ term[2][1]};
-  // The occupied corners as bits first: one loop over them, where a test
-  // per corner was a branch the predictor could not learn.
-  uint32_t occupied_corners = 0;
-  for (int k = 0; k < 8; ++k) occupied_corners |= uint32_t(occupied(corners[k] & bucket_mask_)) << k;
+  uint32_t buckets[8];
   const Ball4 ball(q, r_);
-  for (; occupied_corners; occupied_corners &= occupied_corners - 1) {
-    const uint32_t b = corners[__builtin_ctz(occupied_corners)] & bucket_mask_;
+  // A bucket two corners share is scanned twice: the same maximum.
+  for (uint32_t corners = occupied_corner_buckets(q, buckets); corners; corners &= corners - 1) {
+    const uint32_t b = buckets[__builtin_ctz(corners)];
     for (uint32_t gi = group_start_[b], gend = group_start_[b + 1]; gi < gend; ++gi) {
       const GroupKey& key = group_keys_[gi];
       // One normal: the group's points face w together or not at all.

@@ -76,16 +76,18 @@ void MetropolisShooter::count_candidate(const ChainPath& p, const PassView& view
 }
 
 ChainPassRecord MetropolisShooter::run_pass(int64_t iteration, int64_t steps, const std::vector<HitPoint>& hit_points,
-                                            const HitPointKdTree& tree, Real r_vis, PhotonSums* sums,
-                                            const Deadline& deadline) {
+                                            const std::vector<Real>& gather_radii, const HitPointKdTree& tree,
+                                            Real r_vis, PhotonSums* sums, const Deadline& deadline) {
   if (tree.max_radius() > r_vis)
     throw std::logic_error("Section 4.3: the visibility radius must be >= every gather radius");
+  if (gather_radii.size() != hit_points.size() || tree.size() != hit_points.size())
+    throw std::logic_error("MetropolisShooter: the tree and the radii must be those of this pass's hit points");
   if (method_ == PhotonShooting::ours && m_of_pixel_.size() != size_t(ctx_.width) * size_t(ctx_.height))
     throw std::logic_error("MetropolisShooter: the paper's method needs the scalar importance map first");
 
   record_ = ChainPassRecord{};
   record_.iteration = iteration;
-  if (method_ == PhotonShooting::ours) grid_.build(hit_points, m_of_pixel_, r_vis);
+  if (method_ == PhotonShooting::ours) grid_.build(hit_points, m_of_pixel_, r_vis, gather_radii);
   PassView view{hit_points, tree, r_vis, grid_};
   auto trace_and_evaluate = [&](ChainPath& p, CandidateNumbers& numbers) {
     ChainNumbers source(numbers);  // the trace makes only the numbers it reads
@@ -127,7 +129,12 @@ ChainPassRecord MetropolisShooter::run_pass(int64_t iteration, int64_t steps, co
     if (!state_recorded) {
       double inv_F = chain_path_weight(x.F, method_ == PhotonShooting::rapt);  // Eq. (5)
       state_contributions_.clear();
-      record_photon_path(x.path, inv_F, hit_points, tree, ctx_.scene, sums, &state_contributions_);
+      // Ours gathers through the grid it already holds (the same sums as the
+      // tree's, bit for bit: photon_gather.h); RAPT builds none.
+      if (method_ == PhotonShooting::ours)
+        record_photon_path(x.path, inv_F, hit_points, grid_, ctx_.scene, sums, &state_contributions_);
+      else
+        record_photon_path(x.path, inv_F, hit_points, tree, ctx_.scene, sums, &state_contributions_);
       state_recorded = true;
     } else {
       add_contributions(state_contributions_, sums);

@@ -92,14 +92,17 @@ class MetropolisShooter {
 
   // Runs `steps` chain steps against this pass's hit points and records the
   // states into *sums; the record's flux_scale is what the caller must
-  // multiply the pass's phi by before Eq. (4). r_vis must be >= every hit point's gather radius
+  // multiply the pass's phi by before Eq. (4). gather_radii[j] is hit point
+  // j's radius, the one the tree was built with (ours records through the
+  // grid, which needs them by hit point). r_vis must be >= every hit point's gather radius
   // (the tree's largest) or photons could count through paths the target
-  // calls invisible; that is checked (std::logic_error). Throws RunError
+  // calls invisible; that is checked (std::logic_error), as is one radius per hit point. Throws RunError
   // naming the scene when no first state is found. Once the deadline has
   // passed (util/deadline.h) the pass ends after fewer steps; the record's
   // steps are those run, the N of Eq. (3) for this pass.
   ChainPassRecord run_pass(int64_t iteration, int64_t steps, const std::vector<HitPoint>& hit_points,
-                           const HitPointKdTree& tree, Real r_vis, PhotonSums* sums,
+                           const std::vector<Real>& gather_radii, const HitPointKdTree& tree, Real r_vis,
+                           PhotonSums* sums,
                            const Deadline& deadline = Deadline());
 
   // What the chain's tau is multiplied by at display time; 0 until known.
@@ -130,7 +133,7 @@ class MetropolisShooter {
   uint64_t uniform_paths_ = 0, uniform_visible_ = 0;  // RAPT's running ratio
   uint64_t candidates_seen_ = 0;
   std::vector<double> m_of_pixel_;
-  MaxImportanceGrid grid_;  // this pass's hit points with their m (ours)
+  MaxImportanceGrid grid_;  // this pass's hit points with their m and radii (ours: M(p) and the record)
   std::vector<PhotonContribution> state_contributions_;  // what recording the current state adds
   ChainPassRecord record_;
 };

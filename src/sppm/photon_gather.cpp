@@ -5,12 +5,17 @@
 
 namespace ps {
 
-size_t record_photon_path(const PhotonPath& path, double inv_F, const std::vector<HitPoint>& hit_points,
-                          const HitPointKdTree& tree, const Scene& scene, PhotonSums* sums,
-                          std::vector<PhotonContribution>* contributions) {
+namespace {
+
+// Eq. (3)/(5) for every (deposit, hit point) pair that for_each_containing(d,
+// visit) offers: visit(j) for the hit points j with d.p within R_j.
+template <typename ForEachContaining>
+size_t record_deposits(const PhotonPath& path, double inv_F, const std::vector<HitPoint>& hit_points,
+                       const Scene& scene, PhotonSums* sums, std::vector<PhotonContribution>* contributions,
+                       ForEachContaining&& for_each_containing) {
   size_t counted = 0;
   for (const PhotonDeposit& d : path.deposits) {
-    tree.for_each_containing(d.p, [&](uint32_t j) {
+    for_each_containing(d, [&](uint32_t j) {
       const HitPoint& hp = hit_points[j];
       if (dot(d.wi, hp.n) <= 0) return;  // from behind the hit point's surface
       const Material& m = scene.materials[hp.material];
@@ -23,6 +28,25 @@ size_t record_photon_path(const PhotonPath& path, double inv_F, const std::vecto
     });
   }
   return counted;
+}
+
+}  // namespace
+
+size_t record_photon_path(const PhotonPath& path, double inv_F, const std::vector<HitPoint>& hit_points,
+                          const HitPointKdTree& tree, const Scene& scene, PhotonSums* sums,
+                          std::vector<PhotonContribution>* contributions) {
+  return record_deposits(path, inv_F, hit_points, scene, sums, contributions,
+                         [&](const PhotonDeposit& d, auto&& visit) { tree.for_each_containing(d.p, visit); });
+}
+
+size_t record_photon_path(const PhotonPath& path, double inv_F, const std::vector<HitPoint>& hit_points,
+                          const MaxImportanceGrid& grid, const Scene& scene, PhotonSums* sums,
+                          std::vector<PhotonContribution>* contributions) {
+  // The grid applies the facing test by groups of one normal; record_deposits
+  // applies it again, the same test, so both lookups share one body.
+  return record_deposits(path, inv_F, hit_points, scene, sums, contributions, [&](const PhotonDeposit& d, auto&& visit) {
+    grid.for_each_containing_facing(d.p, d.wi, visit);
+  });
 }
 
 void add_contributions(const std::vector<PhotonContribution>& contributions, PhotonSums* sums) {

@@ -13,6 +13,7 @@
 
 #include "hitpoints/hit_point.h"
 #include "hitpoints/hit_point_kdtree.h"
+#include "hitpoints/max_importance_grid.h"
 #include "scene/scene.h"
 #include "sppm/photon_path.h"
 
@@ -42,6 +43,15 @@ struct PhotonContribution {
 // they were added.
 size_t record_photon_path(const PhotonPath& path, double inv_F, const std::vector<HitPoint>& hit_points,
                           const HitPointKdTree& tree, const Scene& scene, PhotonSums* sums,
+                          std::vector<PhotonContribution>* contributions = nullptr);
+
+// The same from the grid built over these hit points with their gather
+// radii (the chain's recorded states, sppm/metropolis_shooter.h): the same
+// (deposit, hit point) pairs, so the same sums bit for bit (each hit point
+// receives its deposits in path order either way); `contributions` lists
+// them in the grid's order.
+size_t record_photon_path(const PhotonPath& path, double inv_F, const std::vector<HitPoint>& hit_points,
+                          const MaxImportanceGrid& grid, const Scene& scene, PhotonSums* sums,
                           std::vector<PhotonContribution>* contributions = nullptr);
 
 // Adds the pairs again, in their order: the very sums, bit for bit, that

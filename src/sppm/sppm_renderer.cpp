@@ -48,7 +48,8 @@ void SppmRenderer::run_iteration(const Deadline& deadline) {
   t.reset();
   if (chain_pass) {
     stats_.chain_passes.push_back(
-        shooter_->run_pass(i, settings_.photons_per_pass, eye_.hit_points, tree_, r_vis_, &sums_, deadline));
+        shooter_->run_pass(i, settings_.photons_per_pass, eye_.hit_points, gather_radii_, tree_, r_vis_, &sums_,
+                           deadline));
     N_paths_ += stats_.chain_passes.back().steps;  // one recorded path per step run
   } else {
     N_paths_ += uint64_t(uniform_photon_pass(ctx_, settings_.seed, i, settings_.photons_per_pass, settings_.max_depth,
@@ -99,9 +100,10 @@ void SppmRenderer::fix_initial_radius() {
 
 void SppmRenderer::build_tree() {
   const std::vector<HitPoint>& hit_points = eye_.hit_points;
+  gather_radii_.resize(hit_points.size());
+  for (size_t j = 0; j < hit_points.size(); ++j) gather_radii_[j] = Real(pixels_[size_t(hit_points[j].pixel)].R);
   tree_.build(
-      hit_points.size(), [&](size_t j) { return hit_points[j].p; },
-      [&](size_t j) { return Real(pixels_[size_t(hit_points[j].pixel)].R); });
+      hit_points.size(), [&](size_t j) { return hit_points[j].p; }, [&](size_t j) { return gather_radii_[j]; });
   sums_.reset(hit_points.size());
 }
 

@@ -133,6 +133,7 @@ class SppmRenderer {
   std::vector<Rgb> emission_sum_;
   EyePass eye_;
   HitPointKdTree tree_;
+  std::vector<Real> gather_radii_;  // R_i of each hit point as the tree has it (Real)
   PhotonSums sums_;
   SppmStats stats_;
 };
