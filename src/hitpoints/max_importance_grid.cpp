@@ -105,6 +105,16 @@ void MaxImportanceGrid::build(const std::vector<HitPoint>& hit_points, const std
   gather_.clear();
   group_radius_.clear();
   m_.clear();
+  // At most one group and one block per point: reserved once, these arrays
+  // never grow by copying (a first build would touch the pages of every
+  // smaller copy; a page first touched costs about 8 us on the machine
+  // measured, notes/design.md). Reserved pages not written cost nothing.
+  group_radius_.reserve(hit_points.size());
+  group_keys_.reserve(hit_points.size());
+  group_boxes_.reserve(hit_points.size());
+  blocks_.reserve(hit_points.size());
+  gather_.reserve(hit_points.size());
+  m_.reserve(4 * hit_points.size());
   group_start_.resize(size_t(buckets) + 1);
   group_start_[0] = 0;
   for (uint32_t b = 0; b < buckets; ++b) {
