@@ -88,16 +88,17 @@ void MaxImportanceGrid::build(const std::vector<HitPoint>& hit_points, const std
   }
   const uint32_t buckets = bucket_count_for(cell_runs);
   bucket_mask_ = buckets - 1;
-  bucket_start_.assign(size_t(buckets) + 1, 0);
-  for (uint32_t h : point_hash_) ++bucket_start_[(h & bucket_mask_) + 1];
-  for (uint32_t b = 0; b < buckets; ++b) bucket_start_[b + 1] += bucket_start_[b];
-  // Counting sort by bucket (in hit point order), then each bucket by
+  // Counting sort by bucket, in hit point order within a bucket: each
+  // bucket's end, then the points placed from the last backwards, which
+  // leaves bucket_start_[b] at bucket b's start. Then each bucket by
   // normal and descending m, cut into groups of one normal.
+  bucket_start_.assign(size_t(buckets) + 1, 0);
+  for (uint32_t h : point_hash_) ++bucket_start_[h & bucket_mask_];
+  for (uint32_t b = 1; b <= buckets; ++b) bucket_start_[b] += bucket_start_[b - 1];
   entries_.resize(hit_points.size());
-  next_.assign(bucket_start_.begin(), bucket_start_.end() - 1);
-  for (size_t j = 0; j < hit_points.size(); ++j)
-    entries_[next_[point_hash_[j] & bucket_mask_]++] =
-        Entry{hit_points[j].p, hit_points[j].n, m_of_pixel[size_t(hit_points[j].pixel)], gather_radii[j], uint32_t(j)};
+  for (size_t j = hit_points.size(); j-- > 0;)
+    entries_[--bucket_start_[point_hash_[j] & bucket_mask_]] =
+        Entry{hit_points[j].n, uint32_t(j), m_of_pixel[size_t(hit_points[j].pixel)]};
   occupied_.assign((size_t(buckets) + 63) / 64, 0);
   group_keys_.clear();
   group_boxes_.clear();
@@ -122,13 +123,13 @@ void MaxImportanceGrid::build(const std::vector<HitPoint>& hit_points, const std
     if (first < end) {
       occupied_[b >> 6] |= uint64_t(1) << (b & 63);
       if (sort_bucket(first, end)) {  // one normal: one group
-        append_group(first, end);
+        append_group(hit_points, gather_radii, first, end);
       } else {
         for (uint32_t k = first; k < end;) {
           const Vec3& n = entries_[k].n;
           uint32_t k_end = k + 1;
           while (k_end < end && entries_[k_end].n == n) ++k_end;
-          append_group(k, k_end);
+          append_group(hit_points, gather_radii, k, k_end);
           k = k_end;
         }
       }
@@ -162,8 +163,9 @@ bool MaxImportanceGrid::sort_bucket(uint32_t first, uint32_t last) {
   return false;
 }
 
-void MaxImportanceGrid::append_group(uint32_t first, uint32_t last) {
-  const Vec3& p0 = entries_[first].p;
+void MaxImportanceGrid::append_group(const std::vector<HitPoint>& hit_points, const std::vector<Real>& gather_radii,
+                                     uint32_t first, uint32_t last) {
+  const Vec3& p0 = hit_points[entries_[first].hit_point].p;
   group_keys_.push_back(GroupKey{round_up_to_float(entries_[first].m), entries_[first].n});
   GroupBox g{p0, p0, uint32_t(blocks_.size()), uint32_t(blocks_.size() + (last - first + 3) / 4)};
   const float nan = std::numeric_limits<float>::quiet_NaN();
@@ -174,15 +176,17 @@ void MaxImportanceGrid::append_group(uint32_t first, uint32_t last) {
   for (uint32_t k = first; k < last; ++k) {
     const uint32_t i = k - first, lane = i % 4;
     const Entry& e = entries_[k];
+    const Vec3& p = hit_points[e.hit_point].p;
+    const Real r = gather_radii[e.hit_point];
     Block& block = blocks_[g.begin + i / 4];
-    block.x[lane] = e.p.x, block.y[lane] = e.p.y, block.z[lane] = e.p.z;
+    block.x[lane] = p.x, block.y[lane] = p.y, block.z[lane] = p.z;
     block.m_up[lane] = round_up_to_float(e.m);
-    gather_[g.begin + i / 4].r[lane] = e.r;
+    gather_[g.begin + i / 4].r[lane] = r;
     gather_[g.begin + i / 4].hit_point[lane] = e.hit_point;
     m_[4 * size_t(g.begin) + i] = e.m;
-    g.lo = min(g.lo, e.p);
-    g.hi = max(g.hi, e.p);
-    radius = std::max(radius, e.r);
+    g.lo = min(g.lo, p);
+    g.hi = max(g.hi, p);
+    radius = std::max(radius, r);
   }
   group_boxes_.push_back(g);
   group_radius_.push_back(radius);

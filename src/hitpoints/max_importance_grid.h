@@ -218,7 +218,8 @@ class MaxImportanceGrid {
   // Build steps: each bucket's points sorted by normal and descending m
   // (true: they have one normal), then cut into groups and written as blocks.
   bool sort_bucket(uint32_t first, uint32_t last);
-  void append_group(uint32_t first, uint32_t last);
+  void append_group(const std::vector<HitPoint>& hit_points, const std::vector<Real>& gather_radii, uint32_t first,
+                    uint32_t last);
 
   Real r_ = 0;
   size_t size_ = 0;
@@ -239,15 +240,16 @@ class MaxImportanceGrid {
   std::vector<float> group_radius_;    // by group: its largest gather radius
   std::vector<double> m_;              // the exact m of blocks_[k] lane i at 4 k + i
   // Build scratch, kept for its memory: each hit point's unmasked bucket,
-  // the bucket offsets and fill positions, the hit points by bucket (what
-  // the grouping reads of them, in one place).
+  // the bucket offsets, the hit points by bucket with what the sort reads
+  // of them in one place (24 bytes: a first build touches every page of
+  // it, at about 8 us a page on the machine measured; the position and
+  // radius are read by number when the blocks are written).
   struct Entry {
-    Vec3 p, n;
-    double m;
-    Real r;
+    Vec3 n;
     uint32_t hit_point;
+    double m;
   };
-  std::vector<uint32_t> point_hash_, bucket_start_, next_;
+  std::vector<uint32_t> point_hash_, bucket_start_;
   std::vector<Entry> entries_;
 };
 
