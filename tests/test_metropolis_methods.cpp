@@ -127,17 +127,23 @@ TEST(MetropolisMethods, ChainPassRefusesGatherRadiiBeyondTheVisibilityRadius) {
 }
 
 // Ours records through a grid built from the radii by hit point: radii or a
-// tree of other hit points are refused, not read past their end.
+// tree of other hit points are refused (the radii by the grid's build, its
+// std::invalid_argument a std::logic_error), not read past their end.
 TEST(MetropolisMethods, ChainPassRefusesRadiiOrTreeOfOtherHitPoints) {
-  MetropolisShooter shooter(cornell().ctx, PhotonShooting::rapt, MetropolisSettings{}, 8, 1);
+  const RenderContext& ctx = cornell().ctx;
+  MetropolisShooter shooter(ctx, PhotonShooting::ours, MetropolisSettings{}, 8, 1);
+  shooter.set_scalar_importance(std::vector<double>(size_t(ctx.width) * size_t(ctx.height), 1.0));
   std::vector<HitPoint> hps = {HitPoint{Vec3(0.2f, 0, 0.2f), Vec3(0, 1, 0), Rgb(1.0), 0, 0},
                                HitPoint{Vec3(0.3f, 0, 0.2f), Vec3(0, 1, 0), Rgb(1.0), 0, 1}};
   std::vector<Real> radii = {Real(0.01), Real(0.01)};
   HitPointKdTree tree({hps[0].p, hps[1].p}, radii), other({hps[0].p}, {radii[0]});
   PhotonSums sums;
   sums.reset(2);
-  EXPECT_THROW(shooter.run_pass(1, 10, hps, {radii[0]}, tree, Real(0.04), &sums), std::logic_error);
-  EXPECT_THROW(shooter.run_pass(1, 10, hps, radii, other, Real(0.04), &sums), std::logic_error);
+  EXPECT_THROW(shooter.run_pass(1, 1, hps, {radii[0]}, tree, Real(0.04), &sums), std::logic_error);
+  EXPECT_THROW(shooter.run_pass(1, 1, hps, radii, other, Real(0.04), &sums), std::logic_error);
+  // The same pass with its own tree and radii runs (seed 1 finds a first
+  // state on the two floor points).
+  EXPECT_EQ(shooter.run_pass(1, 1, hps, radii, tree, Real(0.04), &sums).steps, 1u);
 }
 
 // No UPS pass before the maps: the density map is empty, rho_mid = 0, and

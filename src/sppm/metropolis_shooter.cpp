@@ -80,8 +80,8 @@ ChainPassRecord MetropolisShooter::run_pass(int64_t iteration, int64_t steps, co
                                             Real r_vis, PhotonSums* sums, const Deadline& deadline) {
   if (tree.max_radius() > r_vis)
     throw std::logic_error("Section 4.3: the visibility radius must be >= every gather radius");
-  if (gather_radii.size() != hit_points.size() || tree.size() != hit_points.size())
-    throw std::logic_error("MetropolisShooter: the tree and the radii must be those of this pass's hit points");
+  if (tree.size() != hit_points.size())
+    throw std::logic_error("MetropolisShooter: the tree must be over this pass's hit points");
   if (method_ == PhotonShooting::ours && m_of_pixel_.size() != size_t(ctx_.width) * size_t(ctx_.height))
     throw std::logic_error("MetropolisShooter: the paper's method needs the scalar importance map first");
 

@@ -94,9 +94,11 @@ class MetropolisShooter {
   // states into *sums; the record's flux_scale is what the caller must
   // multiply the pass's phi by before Eq. (4). gather_radii[j] is hit point
   // j's radius, the one the tree was built with (ours records through the
-  // grid, which needs them by hit point). r_vis must be >= every hit point's gather radius
+  // grid, which needs them by hit point; RAPT does not read them). r_vis must be >= every hit point's gather radius
   // (the tree's largest) or photons could count through paths the target
-  // calls invisible; that is checked (std::logic_error), as is one radius per hit point. Throws RunError
+  // calls invisible; that is checked (std::logic_error), as is a tree over
+  // these hit points (and, by the grid's build, ours' one radius per hit
+  // point: std::invalid_argument). Throws RunError
   // naming the scene when no first state is found. Once the deadline has
   // passed (util/deadline.h) the pass ends after fewer steps; the record's
   // steps are those run, the N of Eq. (3) for this pass.

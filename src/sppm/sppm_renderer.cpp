@@ -36,14 +36,15 @@ void SppmRenderer::run_iteration(const Deadline& deadline) {
   count_eye_pass(eye_, &stats_.eye);
   time.eye += t.seconds();
 
-  // 2. Lookup structure over this iteration's hit points and radii R_i.
+  // 2. Lookup structure over this iteration's hit points and radii R_i;
+  //    ours' chain passes also take the radii by hit point (its grid's).
+  const bool chain_pass = settings_.shooting == PhotonShooting::rapt ||
+                          (settings_.shooting == PhotonShooting::ours && i > settings_.preprocess_passes);
   t.reset();
-  build_tree();
+  build_tree(chain_pass && settings_.shooting == PhotonShooting::ours);
   time.tree += t.seconds();
 
   // 3. Photon pass: UPS, or (after the paper's UPS preprocessing and maps) the chain.
-  const bool chain_pass = settings_.shooting == PhotonShooting::rapt ||
-                          (settings_.shooting == PhotonShooting::ours && i > settings_.preprocess_passes);
   if (chain_pass && settings_.shooting == PhotonShooting::ours && !maps_) build_maps();
   t.reset();
   if (chain_pass) {
@@ -98,12 +99,15 @@ void SppmRenderer::fix_initial_radius() {
   }
 }
 
-void SppmRenderer::build_tree() {
+void SppmRenderer::build_tree(bool radii_by_hit_point) {
   const std::vector<HitPoint>& hit_points = eye_.hit_points;
-  gather_radii_.resize(hit_points.size());
-  for (size_t j = 0; j < hit_points.size(); ++j) gather_radii_[j] = Real(pixels_[size_t(hit_points[j].pixel)].R);
-  tree_.build(
-      hit_points.size(), [&](size_t j) { return hit_points[j].p; }, [&](size_t j) { return gather_radii_[j]; });
+  auto radius = [&](size_t j) { return Real(pixels_[size_t(hit_points[j].pixel)].R); };
+  tree_.build(hit_points.size(), [&](size_t j) { return hit_points[j].p; }, radius);
+  // Kept apart from the tree's build: filling them there cost UPS's every
+  // iteration 7 % of its tree time (Door 160x120), for a list it never reads.
+  gather_radii_.clear();
+  if (radii_by_hit_point)
+    for (size_t j = 0; j < hit_points.size(); ++j) gather_radii_.push_back(radius(j));
   sums_.reset(hit_points.size());
 }
 

@@ -112,7 +112,7 @@ class SppmRenderer {
 
  private:
   void fix_initial_radius();
-  void build_tree();
+  void build_tree(bool radii_by_hit_point);
   void build_maps();
   // flux_scale multiplies the pass's phi before Eq. (4) (RAPT's per-pass
   // share, ChainPassRecord::flux_scale; 1 otherwise).
@@ -133,7 +133,7 @@ class SppmRenderer {
   std::vector<Rgb> emission_sum_;
   EyePass eye_;
   HitPointKdTree tree_;
-  std::vector<Real> gather_radii_;  // R_i of each hit point as the tree has it (Real)
+  std::vector<Real> gather_radii_;  // R_i of each hit point as the tree has it (Real); ours' chain passes only
   PhotonSums sums_;
   SppmStats stats_;
 };
