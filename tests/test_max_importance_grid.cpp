@@ -316,10 +316,9 @@ TEST(MaxImportanceGrid, PaddingLanesNeverCount) {
 // Points listed cell by cell, so the table is sized by the distinct cells
 // (two buckets per cell): many buckets hold several cells, some several
 // groups of one normal from different cells, and many corners of a query
-// fall in empty buckets.
-TEST(MaxImportanceGrid, EqualsBruteForceWhenCellsShareBuckets) {
-  Rng rng(8);
-  const Real r = Real(0.05);
+// fall in empty buckets (or, through the hash, twice in one). 400 cells of
+// 6 points with two normals, m from 50 levels, for r = 0.05.
+Cloud cell_by_cell_cloud(Rng& rng) {
   Cloud c;
   for (int cell = 0; cell < 400; ++cell) {
     const Vec3 corner(Real(cell % 20) * Real(0.2), Real(cell / 20) * Real(0.2), 0);
@@ -332,6 +331,14 @@ TEST(MaxImportanceGrid, EqualsBruteForceWhenCellsShareBuckets) {
       c.m.push_back(double(int(rng.uniform() * 50)));
     }
   }
+  return c;
+}
+
+// The cell-by-cell cloud against brute force.
+TEST(MaxImportanceGrid, EqualsBruteForceWhenCellsShareBuckets) {
+  Rng rng(8);
+  const Real r = Real(0.05);
+  const Cloud c = cell_by_cell_cloud(rng);
   EXPECT_GT(compare_on_queries(c, r, rng, 4000), 100);
   MaxImportanceGrid grid;
   grid.build(c.hps, c.m, r);
@@ -436,24 +443,12 @@ TEST(MaxImportanceGrid, GatherVisitsExactlyTheBruteForcePointsOnce) {
   }
 }
 
-// The cell-by-cell cloud of EqualsBruteForceWhenCellsShareBuckets: 800
-// buckets for 400 cells, so some queries' 8 corners fall twice in one
-// bucket, which the gather must scan once.
+// The cell-by-cell cloud: 800 buckets for 400 cells, so some queries' 8
+// corners fall twice in one bucket, which the gather must scan once.
 TEST(MaxImportanceGrid, GatherVisitsOnceWhenCornersShareABucket) {
   Rng rng(8);
   const Real r = Real(0.05);
-  Cloud c;
-  for (int cell = 0; cell < 400; ++cell) {
-    const Vec3 corner(Real(cell % 20) * Real(0.2), Real(cell / 20) * Real(0.2), 0);
-    for (int j = 0; j < 6; ++j) {
-      HitPoint hp;
-      hp.pixel = int(c.hps.size());
-      hp.p = corner + Vec3(rng.uniform() * Real(0.1), rng.uniform() * Real(0.1), rng.uniform() * Real(0.1));
-      hp.n = j % 2 ? Vec3(0, 0, 1) : Vec3(0, 1, 0);
-      c.hps.push_back(hp);
-      c.m.push_back(1.0);
-    }
-  }
+  const Cloud c = cell_by_cell_cloud(rng);
   const std::vector<Real> radii = random_gather_radii(rng, c.hps.size(), r);
   MaxImportanceGrid grid;
   grid.build(c.hps, c.m, r, radii);
