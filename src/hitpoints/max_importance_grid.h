@@ -10,8 +10,9 @@
 // facing w, the kd-tree's for_each_containing with the deposit rule's
 // facing test (photon_gather.h), the same set of points in another order.
 // A recorded state is visible, so each of its deposits lands among hit
-// points, where the kd-tree's walk from the root cost about 480 cycles
-// a deposit against about 200 here (notes/design.md). A point within R_j
+// points, where the kd-tree's walk from the root cost about 480 cycles a
+// deposit (the Door's recording fell from 8.0 to 4.7 M cycles a chain
+// pass with the grid: notes/design.md). A point within R_j
 // is within r (in_ball is monotone in the radius), so it lies in the 8
 // cells below; a bucket reached from two corners is scanned once.
 //
@@ -134,14 +135,14 @@ class MaxImportanceGrid {
     float x[4], y[4], z[4];
     float m_up[4];  // each point's m rounded towards +inf
   };
-  // A bucket's points of one normal, in descending m, in two parts: what
-  // rejects most groups (m and the facing test) apart from the rest.
   // The gather's part of a block: each lane's radius R_j and hit point j
   // (a padding lane: 0 and 0, never reached, its coordinates being NaN).
   struct GatherLanes {
     float r[4];
     uint32_t hit_point[4];
   };
+  // A bucket's points of one normal, in descending m, in two parts: what
+  // rejects most groups (m and the facing test) apart from the rest.
   struct GroupKey {
     float max_m_up;  // the first point's m_up
     Vec3 n;          // the normal
@@ -242,7 +243,7 @@ class MaxImportanceGrid {
   // Build scratch, kept for its memory: each hit point's unmasked bucket,
   // the bucket offsets, the hit points by bucket with what the sort reads
   // of them in one place (24 bytes: a first build touches every page of
-  // it, at about 8 us a page on the machine measured; the position and
+  // it, at 8-10 us a page on the machine measured; the position and
   // radius are read by number when the blocks are written).
   struct Entry {
     Vec3 n;
