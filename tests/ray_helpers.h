@@ -1,9 +1,6 @@
-// Small helpers the ray and triangle tests share: a ray from its four
-// fields, and a float's bits (for bit-for-bit comparisons).
+// A helper the ray and triangle tests share: a ray from its four fields.
+// (A float's bits for bit-for-bit comparisons: math/real.h's real_to_bits.)
 #pragma once
-
-#include <cstdint>
-#include <cstring>
 
 #include "geometry/ray.h"
 #include "math/real.h"
@@ -17,12 +14,6 @@ inline Ray make_ray(const Vec3& o, const Vec3& d, Real tmin = 0, Real tmax = kIn
   r.tmin = tmin;
   r.tmax = tmax;
   return r;
-}
-
-inline uint32_t bits(Real v) {
-  uint32_t u;
-  std::memcpy(&u, &v, sizeof u);
-  return u;
 }
 
 }  // namespace ps::test

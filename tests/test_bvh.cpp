@@ -18,7 +18,6 @@
 namespace ps {
 namespace {
 
-using test::bits;
 
 using test::add_triangle;
 using test::Mesh;
@@ -26,7 +25,8 @@ using test::uniform_in_box;
 using test::uniform_on_sphere;
 
 bool same_bits(const Vec3& a, const Vec3& b) {
-  return bits(a.x) == bits(b.x) && bits(a.y) == bits(b.y) && bits(a.z) == bits(b.z);
+  return real_to_bits(a.x) == real_to_bits(b.x) && real_to_bits(a.y) == real_to_bits(b.y) &&
+         real_to_bits(a.z) == real_to_bits(b.z);
 }
 
 Aabb scene_bounds(const Scene& s) {
@@ -59,9 +59,9 @@ Comparison compare_rays(const Scene& scene, const std::vector<Ray>& rays) {
     bool o_brute = occluded_brute_force(scene.triangles, scene.degenerate, ray);
     bool same = f_bvh == f_brute && o_bvh == f_bvh && o_brute == f_brute;
     if (same && f_bvh) {
-      same = h_bvh.triangle == h_brute.triangle && bits(h_bvh.t) == bits(h_brute.t) &&
-             bits(h_bvh.b0) == bits(h_brute.b0) && bits(h_bvh.b1) == bits(h_brute.b1) &&
-             bits(h_bvh.b2) == bits(h_brute.b2) && same_bits(h_bvh.p, h_brute.p) &&
+      same = h_bvh.triangle == h_brute.triangle && real_to_bits(h_bvh.t) == real_to_bits(h_brute.t) &&
+             real_to_bits(h_bvh.b0) == real_to_bits(h_brute.b0) && real_to_bits(h_bvh.b1) == real_to_bits(h_brute.b1) &&
+             real_to_bits(h_bvh.b2) == real_to_bits(h_brute.b2) && same_bits(h_bvh.p, h_brute.p) &&
              same_bits(h_bvh.p_error, h_brute.p_error) && same_bits(h_bvh.ng, h_brute.ng) &&
              h_bvh.t >= ray.tmin && h_bvh.t <= ray.tmax;
     }

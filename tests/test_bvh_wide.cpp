@@ -19,7 +19,6 @@
 namespace ps {
 namespace {
 
-using test::bits;
 
 using test::add_triangle;
 using test::uniform_in_box;
@@ -110,7 +109,7 @@ TEST(WideSlabTest, MatchesTheScalarTestLaneByLane) {
       bool scalar_hit = slab_test(boxes[i], scalar, ray.tmin, ray.tmax, &scalar_entry);
       bool wide_hit = (mask >> i & 1) != 0;
       ASSERT_EQ(wide_hit, scalar_hit) << "node " << n << " lane " << i;
-      ASSERT_EQ(bits(entry[i]), bits(scalar_entry)) << "node " << n << " lane " << i;
+      ASSERT_EQ(real_to_bits(entry[i]), real_to_bits(scalar_entry)) << "node " << n << " lane " << i;
       (scalar_hit ? hits : misses) += 1;
     }
   }

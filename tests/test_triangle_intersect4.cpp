@@ -17,7 +17,6 @@ namespace ps {
 namespace {
 
 using test::make_ray;
-using test::bits;
 
 struct Tally {
   int lanes = 0, hits = 0, redone = 0;
@@ -57,10 +56,10 @@ void expect_same_as_scalar(const Ray& ray, const std::vector<Triangle>& tris, in
     ASSERT_EQ(bool(hit >> j & 1), scalar_hit) << "lane " << j;
     if (!scalar_hit) continue;
     ++tally->hits;
-    EXPECT_EQ(bits(h4.t[j]), bits(scalar.t)) << "lane " << j;
-    EXPECT_EQ(bits(h4.b0[j]), bits(scalar.b0)) << "lane " << j;
-    EXPECT_EQ(bits(h4.b1[j]), bits(scalar.b1)) << "lane " << j;
-    EXPECT_EQ(bits(h4.b2[j]), bits(scalar.b2)) << "lane " << j;
+    EXPECT_EQ(real_to_bits(h4.t[j]), real_to_bits(scalar.t)) << "lane " << j;
+    EXPECT_EQ(real_to_bits(h4.b0[j]), real_to_bits(scalar.b0)) << "lane " << j;
+    EXPECT_EQ(real_to_bits(h4.b1[j]), real_to_bits(scalar.b1)) << "lane " << j;
+    EXPECT_EQ(real_to_bits(h4.b2[j]), real_to_bits(scalar.b2)) << "lane " << j;
   }
 }
 
