@@ -79,6 +79,9 @@ add_test(NAME StandaloneCheck COMMAND bash ${CMAKE_SOURCE_DIR}/tests/standalone_
 # (tests/golden/, notes/formats.md "Golden runs"; make golden rewrites them).
 add_test(NAME GoldenRuns COMMAND bash ${CMAKE_SOURCE_DIR}/tests/golden/check_golden.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(GoldenRuns PROPERTIES TIMEOUT 300)
+# The same runs on the plain tier (--plain): the same hashes, bit for bit.
+add_test(NAME GoldenRunsPlain COMMAND bash ${CMAKE_SOURCE_DIR}/tests/golden/check_golden.sh ${CMAKE_BINARY_DIR} --plain)
+set_tests_properties(GoldenRunsPlain PROPERTIES TIMEOUT 300)
 
 # Tools for the tests' scripts (tests/pixel_hashes.sh, tests/golden/): never run by ctest.
 add_executable(pixel_hash tests/tools/pixel_hash.cpp)

@@ -20,6 +20,7 @@ hash="$build/pixel_hash"
 for tool in "$bin" "$hash"; do
   [ -x "$tool" ] || { echo "pixel_hashes.sh: $tool not built (make build)" >&2; exit 2; }
 done
+hash=$(cd "$(dirname "$hash")" && pwd)/$(basename "$hash")  # absolute: the dump's hashes run from $work
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
@@ -74,4 +75,4 @@ perl -e '
 # One dump: ours on the Door (hit points, R, N, tau, photon distribution, maps).
 "$bin" render scenes/door.gltf "${size[@]}" --method ours "${seeded[@]}" "${sppm[@]}" "${chain[@]}" "${ours[@]}" \
   --exchange mh --normalization running --dump "$work/dump" --out "$work/door_dump.exr" > /dev/null
-(cd "$work" && find dump -type f | LC_ALL=C sort | while read -r f; do "$OLDPWD/$hash" "$f"; done)
+(cd "$work" && find dump -type f | LC_ALL=C sort | while read -r f; do "$hash" "$f"; done)

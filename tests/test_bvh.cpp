@@ -46,35 +46,40 @@ struct Comparison {
   std::string first_mismatch;
 };
 
-// Everything the two queries return for each ray must agree, bit for bit.
+// Everything the two queries return for each ray must agree with brute
+// force, bit for bit, on both tiers: the 8-wide walk and the plain walk of
+// the binary tree (bvh_plain.h).
 Comparison compare_rays(const Scene& scene, const std::vector<Ray>& rays) {
-  Bvh bvh(scene.triangles, scene.degenerate);
   Comparison c;
-  for (size_t i = 0; i < rays.size(); ++i) {
-    const Ray& ray = rays[i];
-    Hit h_bvh, h_brute;
-    bool f_bvh = bvh.intersect(ray, &h_bvh);
-    bool f_brute = intersect_brute_force(scene.triangles, scene.degenerate, ray, &h_brute);
-    bool o_bvh = bvh.occluded(ray);
-    bool o_brute = occluded_brute_force(scene.triangles, scene.degenerate, ray);
-    bool same = f_bvh == f_brute && o_bvh == f_bvh && o_brute == f_brute;
-    if (same && f_bvh) {
-      same = h_bvh.triangle == h_brute.triangle && real_to_bits(h_bvh.t) == real_to_bits(h_brute.t) &&
-             real_to_bits(h_bvh.b0) == real_to_bits(h_brute.b0) && real_to_bits(h_bvh.b1) == real_to_bits(h_brute.b1) &&
-             real_to_bits(h_bvh.b2) == real_to_bits(h_brute.b2) && same_bits(h_bvh.p, h_brute.p) &&
-             same_bits(h_bvh.p_error, h_brute.p_error) && same_bits(h_bvh.ng, h_brute.ng) &&
-             h_bvh.t >= ray.tmin && h_bvh.t <= ray.tmax;
-    }
-    ++c.rays;
-    c.hits += f_brute ? 1 : 0;
-    if (!same) {
-      if (c.mismatches == 0) {
-        c.first_mismatch = "ray " + std::to_string(i) + ": bvh " + std::to_string(h_bvh.triangle) + " t=" +
-                           std::to_string(h_bvh.t) + " brute " + std::to_string(h_brute.triangle) + " t=" +
-                           std::to_string(h_brute.t) + " occluded bvh/brute " + std::to_string(o_bvh) + "/" +
-                           std::to_string(o_brute);
+  for (Tier tier : {Tier::fast, Tier::plain}) {
+    const Bvh bvh(scene.triangles, scene.degenerate, tier);
+    const std::string tier_name = tier == Tier::plain ? "plain" : "fast";
+    for (size_t i = 0; i < rays.size(); ++i) {
+      const Ray& ray = rays[i];
+      Hit h_bvh, h_brute;
+      bool f_bvh = bvh.intersect(ray, &h_bvh);
+      bool f_brute = intersect_brute_force(scene.triangles, scene.degenerate, ray, &h_brute);
+      bool o_bvh = bvh.occluded(ray);
+      bool o_brute = occluded_brute_force(scene.triangles, scene.degenerate, ray);
+      bool same = f_bvh == f_brute && o_bvh == f_bvh && o_brute == f_brute;
+      if (same && f_bvh) {
+        same = h_bvh.triangle == h_brute.triangle && real_to_bits(h_bvh.t) == real_to_bits(h_brute.t) &&
+               real_to_bits(h_bvh.b0) == real_to_bits(h_brute.b0) && real_to_bits(h_bvh.b1) == real_to_bits(h_brute.b1) &&
+               real_to_bits(h_bvh.b2) == real_to_bits(h_brute.b2) && same_bits(h_bvh.p, h_brute.p) &&
+               same_bits(h_bvh.p_error, h_brute.p_error) && same_bits(h_bvh.ng, h_brute.ng) &&
+               h_bvh.t >= ray.tmin && h_bvh.t <= ray.tmax;
       }
-      ++c.mismatches;
+      ++c.rays;
+      c.hits += f_brute ? 1 : 0;
+      if (!same) {
+        if (c.mismatches == 0) {
+          c.first_mismatch = tier_name + " tier, ray " + std::to_string(i) + ": bvh " + std::to_string(h_bvh.triangle) + " t=" +
+                             std::to_string(h_bvh.t) + " brute " + std::to_string(h_brute.triangle) + " t=" +
+                             std::to_string(h_brute.t) + " occluded bvh/brute " + std::to_string(o_bvh) + "/" +
+                             std::to_string(o_brute);
+        }
+        ++c.mismatches;
+      }
     }
   }
   return c;
@@ -286,19 +291,21 @@ TEST(Bvh, TiesGoToTheLowerTriangleNumber) {
   std::vector<uint32_t> numbers;
   for (uint32_t i = 0; i < s.triangles.size(); ++i) numbers.push_back(i);
   ASSERT_GT(build_bvh(s.triangles, numbers, false).nodes.size(), 5u);
-  Bvh bvh(s.triangles, s.degenerate);
-  Rng rng(6);
-  for (int i = 0; i < 200; ++i) {
-    Ray r;
-    Real b1 = rng.uniform() * 0.5f, b2 = rng.uniform() * 0.5f;
-    Vec3 target(b1, b2, 0);
-    r.o = target + uniform_on_sphere(rng) * 3;
-    r.d = normalize(target - r.o);
-    Hit a, b;
-    ASSERT_TRUE(bvh.intersect(r, &a));
-    ASSERT_TRUE(intersect_brute_force(s.triangles, s.degenerate, r, &b));
-    EXPECT_EQ(a.triangle, 1);
-    EXPECT_EQ(b.triangle, 1);
+  for (Tier tier : {Tier::fast, Tier::plain}) {
+    const Bvh bvh(s.triangles, s.degenerate, tier);
+    Rng rng(6);
+    for (int i = 0; i < 200; ++i) {
+      Ray r;
+      Real b1 = rng.uniform() * 0.5f, b2 = rng.uniform() * 0.5f;
+      Vec3 target(b1, b2, 0);
+      r.o = target + uniform_on_sphere(rng) * 3;
+      r.d = normalize(target - r.o);
+      Hit a, b;
+      ASSERT_TRUE(bvh.intersect(r, &a));
+      ASSERT_TRUE(intersect_brute_force(s.triangles, s.degenerate, r, &b));
+      EXPECT_EQ(a.triangle, 1) << (tier == Tier::plain ? "plain" : "fast");
+      EXPECT_EQ(b.triangle, 1);
+    }
   }
 }
 

@@ -304,6 +304,72 @@ TEST(Cli, ChainParametersAreChecked) {
 
 // trace-rays writes exactly the hits of notes/formats.md: checked
 // against the brute-force tracer, ray by ray.
+// The JSON text of a --stats file from `"counters": {` to `"timings"` (""
+// when absent): the counters as the program wrote them.
+std::string counters_text(const std::string& json) {
+  const size_t at = json.find("\"counters\": {"), end = json.find("\"timings\": {");
+  if (at == std::string::npos || end == std::string::npos || end < at) return "";
+  return json.substr(at, end - at);
+}
+
+std::string header_value(const Image& image, const std::string& key) {
+  for (const auto& [k, v] : image.metadata)
+    if (k == key) return v;
+  return "<absent>";
+}
+
+// --plain (the plain tier) for every method: the same pixels and the same
+// counters as the default, bit for bit, and recorded in the EXR header and
+// in --stats; trace-rays and trace-photons write the same files with it.
+TEST(Cli, PlainTierChangesNothingButIsRecorded) {
+  const std::string dir = scratch_dir("plain-tier");
+  const std::string door = source_path("scenes/door.gltf");
+  for (const char* method : {"pt", "ups", "rapt", "ours", "eyelight"}) {
+    const bool seeded = std::string(method) != "eyelight";
+    const std::string base = "render " + door + " --method " + method + " --width 24 --height 16" +
+                             (seeded ? " --seed 3 --quiet" : "") +
+                             (std::string(method) == "ours" ? " --iterations 3 --preprocess-passes 1" : "") +
+                             (std::string(method) == "ups" || std::string(method) == "rapt" ? " --iterations 3" : "") +
+                             (std::string(method) != "pt" && seeded ? " --photons 3000" : "");
+    const std::string fast = dir + "/" + method + "_fast", plain = dir + "/" + method + "_plain";
+    ASSERT_EQ(run_cli(base + " --out " + fast + ".exr --stats " + fast + ".json").status, 0) << method;
+    ASSERT_EQ(run_cli(base + " --plain --out " + plain + ".exr --stats " + plain + ".json").status, 0) << method;
+    const Image a = read_exr(fast + ".exr"), b = read_exr(plain + ".exr");
+    ASSERT_EQ(a.rgb.size(), b.rgb.size()) << method;
+    EXPECT_EQ(std::memcmp(a.rgb.data(), b.rgb.data(), a.rgb.size() * sizeof(float)), 0) << method;
+    EXPECT_EQ(header_value(a, "plain"), "") << method;
+    EXPECT_EQ(header_value(b, "plain"), "1") << method;
+    const std::string sa = read_file_bytes(fast + ".json"), sb = read_file_bytes(plain + ".json");
+    EXPECT_NE(sa.find("\"plain\": \"\""), std::string::npos) << method;
+    EXPECT_NE(sb.find("\"plain\": \"1\""), std::string::npos) << method;
+    const std::string counters = counters_text(sa);
+    EXPECT_NE(counters.find("bvh_nodes"), std::string::npos) << method;
+    EXPECT_EQ(counters, counters_text(sb)) << method;
+  }
+  // trace-rays: the camera's own rays and rays from inside the room.
+  Rng rng(23);
+  std::vector<Ray> rays;
+  for (int i = 0; i < 3000; ++i) {
+    Ray r;
+    r.o = Vec3(4 * rng.uniform() - 2, 3 * rng.uniform(), 4 * rng.uniform() - 2);
+    r.d = normalize(Vec3(rng.uniform() - 0.5f, rng.uniform() - 0.5f, rng.uniform() - 0.5f));
+    rays.push_back(r);
+  }
+  write_rays(dir + "/in.rays", rays);
+  ASSERT_EQ(run_cli("trace-rays " + door + " " + dir + "/in.rays " + dir + "/fast.hits").status, 0);
+  ASSERT_EQ(run_cli("trace-rays " + door + " " + dir + "/in.rays " + dir + "/plain.hits --plain").status, 0);
+  const std::string hits = read_file_bytes(dir + "/fast.hits");
+  EXPECT_EQ(hits.size(), rays.size() * 8);  // t and triangle per ray
+  EXPECT_EQ(hits, read_file_bytes(dir + "/plain.hits"));
+  // trace-photons: one UPS pass's first 2000 paths.
+  const std::string photons = "trace-photons " + door + " " + dir + "/pass.u ";
+  ASSERT_EQ(run_cli(photons + dir + "/fast.photons --write-u 2000 --seed 4 --pass 1").status, 0);
+  ASSERT_EQ(run_cli(photons + dir + "/plain.photons --plain").status, 0);
+  const std::string deposits = read_file_bytes(dir + "/fast.photons");
+  EXPECT_GT(deposits.size(), size_t(2000));
+  EXPECT_EQ(deposits, read_file_bytes(dir + "/plain.photons"));
+}
+
 TEST(Cli, TraceRaysMatchesBruteForceAndRefusesABrokenRaysFile) {
   std::string dir = scratch_dir("trace-rays");
   std::string scene_path = source_path("scenes/cornell.gltf");

@@ -7,8 +7,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <string>
 
 #include "math/rng.h"
+#include "scene/gltf_reader.h"
 #include "scene_builders.h"
 #include "sppm/eye_pass.h"
 
@@ -126,6 +128,25 @@ TEST(EyePass, RouletteSurvivorsCarryOneOverQInAPeriscope) {
 // The renderer refills one EyePass every iteration: each refill must equal
 // a fresh pass of that iteration bit for bit, though the number of hit
 // points changes (roulette ends some eye paths before the lamp).
+// Two eye passes, entry for entry and bit for bit.
+void expect_same_pass(const EyePass& a_pass, const EyePass& b_pass, const std::string& what) {
+  EXPECT_EQ(a_pass.rays, b_pass.rays) << what;
+  EXPECT_EQ(a_pass.hit_point_of_pixel, b_pass.hit_point_of_pixel) << what;
+  ASSERT_EQ(a_pass.emission.size(), b_pass.emission.size()) << what;
+  for (size_t p = 0; p < b_pass.emission.size(); ++p)
+    ASSERT_TRUE(a_pass.emission[p].r == b_pass.emission[p].r && a_pass.emission[p].g == b_pass.emission[p].g &&
+                a_pass.emission[p].b == b_pass.emission[p].b)
+        << what << ", pixel " << p;
+  ASSERT_EQ(a_pass.hit_points.size(), b_pass.hit_points.size()) << what;
+  for (size_t j = 0; j < b_pass.hit_points.size(); ++j) {
+    const HitPoint &a = a_pass.hit_points[j], &b = b_pass.hit_points[j];
+    ASSERT_TRUE(a.p.x == b.p.x && a.p.y == b.p.y && a.p.z == b.p.z && a.n.x == b.n.x && a.n.y == b.n.y &&
+                a.n.z == b.n.z && a.beta.r == b.beta.r && a.beta.g == b.beta.g && a.beta.b == b.beta.b &&
+                a.material == b.material && a.pixel == b.pixel)
+        << what << ", hit point " << j;
+  }
+}
+
 TEST(EyePass, RefilledPassEqualsAFreshOne) {
   Scene scene;
   uint32_t mirror = testing::add_material(scene, testing::mirror(Rgb(0.9)));
@@ -144,23 +165,31 @@ TEST(EyePass, RefilledPassEqualsAFreshOne) {
     EyePass fresh = trace_eye_pass(ctx, 5, i, 16);
     fewest = std::min(fewest, fresh.hit_points.size());
     most = std::max(most, fresh.hit_points.size());
-    EXPECT_EQ(refilled.rays, fresh.rays) << "iteration " << i;
-    EXPECT_EQ(refilled.hit_point_of_pixel, fresh.hit_point_of_pixel) << "iteration " << i;
-    ASSERT_EQ(refilled.emission.size(), fresh.emission.size());
-    for (size_t p = 0; p < fresh.emission.size(); ++p)
-      ASSERT_TRUE(refilled.emission[p].r == fresh.emission[p].r && refilled.emission[p].g == fresh.emission[p].g &&
-                  refilled.emission[p].b == fresh.emission[p].b)
-          << "iteration " << i << ", pixel " << p;
-    ASSERT_EQ(refilled.hit_points.size(), fresh.hit_points.size()) << "iteration " << i;
-    for (size_t j = 0; j < fresh.hit_points.size(); ++j) {
-      const HitPoint &a = refilled.hit_points[j], &b = fresh.hit_points[j];
-      ASSERT_TRUE(a.p.x == b.p.x && a.p.y == b.p.y && a.p.z == b.p.z && a.n.x == b.n.x && a.n.y == b.n.y &&
-                  a.n.z == b.n.z && a.beta.r == b.beta.r && a.beta.g == b.beta.g && a.beta.b == b.beta.b &&
-                  a.material == b.material && a.pixel == b.pixel)
-          << "iteration " << i << ", hit point " << j;
-    }
+    expect_same_pass(refilled, fresh, "iteration " + std::to_string(i));
   }
   EXPECT_LT(fewest, most);  // the case the refill must handle: fewer hit points than last time
+}
+
+// The plain tier's pass (one pixel at a time, the plain BVH walk) and the
+// fast tier's (camera rays made a batch at a time, the 8-wide walk): the
+// same hit points, emission and ray count, bit for bit, on the three
+// project scenes at widths below, at and above a batch (64 pixels).
+TEST(EyePass, PlainAndFastTiersGiveTheSamePass) {
+  for (const char* name : {"door", "darkroom", "cornell"}) {
+    const Scene scene = read_gltf(std::string(PHOTONSHOOT_SOURCE_DIR) + "/scenes/" + name + ".gltf");
+    const EmitterTable emitters = build_emitter_table(scene);
+    const Bvh fast_bvh(scene.triangles, scene.degenerate, Tier::fast);
+    const Bvh plain_bvh(scene.triangles, scene.degenerate, Tier::plain);
+    for (int width : {5, 64, 150}) {
+      const RenderContext fast{scene, fast_bvh, emitters, scene.cameras[0], width, 40};
+      const RenderContext plain{scene, plain_bvh, emitters, scene.cameras[0], width, 40};
+      for (int64_t iteration : {1, 2}) {
+        const EyePass a = trace_eye_pass(fast, 9, iteration, 16), b = trace_eye_pass(plain, 9, iteration, 16);
+        EXPECT_GT(b.hit_points.size(), size_t(width) * 4) << name;  // a tenth of the pixels at least
+        expect_same_pass(a, b, std::string(name) + ", width " + std::to_string(width));
+      }
+    }
+  }
 }
 
 // Pixel (x, y)'s camera ray is jittered by the first two numbers of its

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "math/real.h"
 #include "math/rng.h"
 
 namespace ps {
@@ -347,11 +348,13 @@ TEST(HitPointKdTree, VisitingOrderIsTheSpecifiedTree) {
     for (uint32_t j = 0; j < all.size(); ++j) all[j] = j;
     size_t nodes = 0;
     reference_tree(h, all, &want, &nodes);
-    HitPointKdTree tree(h.p, h.r);
-    EXPECT_EQ(tree.node_count(), nodes);
-    std::vector<uint32_t> got;
-    tree.for_each_within(Vec3(0, 0, 0), Real(10), [&](uint32_t j) { got.push_back(j); });
-    EXPECT_EQ(got, want);
+    for (Tier tier : {Tier::fast, Tier::plain}) {
+      HitPointKdTree tree(h.p, h.r, tier);
+      EXPECT_EQ(tree.node_count(), nodes);
+      std::vector<uint32_t> got;
+      tree.for_each_within(Vec3(0, 0, 0), Real(10), [&](uint32_t j) { got.push_back(j); });
+      EXPECT_EQ(got, want) << (tier == Tier::plain ? "plain" : "fast") << " build";
+    }
   }
 }
 
@@ -368,19 +371,56 @@ TEST(HitPointKdTree, SmallTreesAreTheSpecifiedTree) {
     for (uint32_t j = 0; j < count; ++j) all[j] = j;
     size_t nodes = 0;
     reference_tree(h, all, &want, &nodes);
-    HitPointKdTree tree(h.p, h.r);
-    EXPECT_EQ(tree.node_count(), nodes) << count << " points";
-    std::vector<uint32_t> got;
-    tree.for_each_within(Vec3(0, 0, 0), Real(10), [&](uint32_t j) { got.push_back(j); });
-    EXPECT_EQ(got, want) << count << " points";
-    EXPECT_EQ(tree.max_radius(), *std::max_element(h.r.begin(), h.r.end())) << count << " points";
-    size_t mismatches = 0;
-    for (const Vec3& q : random_queries(h, 22, 200)) {
-      Vec3 shifted = q - Vec3(0.5f, 0.5f, 0.5f);  // the points' box is [-1, 1]^3
-      if (tree_containing(tree, shifted) != brute_containing(h, shifted)) ++mismatches;
+    for (Tier tier : {Tier::fast, Tier::plain}) {
+      const char* name = tier == Tier::plain ? " points, plain build" : " points, fast build";
+      HitPointKdTree tree(h.p, h.r, tier);
+      EXPECT_EQ(tree.node_count(), nodes) << count << name;
+      std::vector<uint32_t> got;
+      tree.for_each_within(Vec3(0, 0, 0), Real(10), [&](uint32_t j) { got.push_back(j); });
+      EXPECT_EQ(got, want) << count << name;
+      EXPECT_EQ(tree.max_radius(), *std::max_element(h.r.begin(), h.r.end())) << count << name;
+      size_t mismatches = 0;
+      for (const Vec3& q : random_queries(h, 22, 200)) {
+        Vec3 shifted = q - Vec3(0.5f, 0.5f, 0.5f);  // the points' box is [-1, 1]^3
+        if (tree_containing(tree, shifted) != brute_containing(h, shifted)) ++mismatches;
+      }
+      EXPECT_EQ(mismatches, 0u) << count << name;
     }
-    EXPECT_EQ(mismatches, 0u) << count << " points";
   }
+}
+
+// The two builds (the plain tier's median splits by nth_element, the fast
+// tier's presorted orders) make one tree, node for node and point for
+// point, on clouds with ties of every kind; and the plain tree answers as
+// brute force does.
+TEST(HitPointKdTree, PlainAndFastBuildsMakeTheSameTree) {
+  std::vector<HitPoints> clouds = {random_hit_points(31), signed_grid_hit_points(32)};
+  HitPoints identical{std::vector<Vec3>(777, Vec3(-3, 0, 8)), std::vector<Real>(777, 0.125f)};
+  clouds.push_back(identical);
+  const HitPoints grid = signed_grid_hit_points(33);
+  for (size_t count : {1, 2, 16, 17, 32, 33, 100}) {
+    HitPoints h;
+    h.p.assign(grid.p.begin(), grid.p.begin() + count);
+    h.r.assign(grid.r.begin(), grid.r.begin() + count);
+    clouds.push_back(h);
+  }
+  for (const HitPoints& h : clouds) {
+    const HitPointKdTree fast(h.p, h.r, Tier::fast), plain(h.p, h.r, Tier::plain);
+    EXPECT_TRUE(plain.same_tree_as(fast)) << h.p.size() << " points";
+    EXPECT_TRUE(fast.same_tree_as(plain)) << h.p.size() << " points";
+  }
+  // A different tree is told apart: one radius changed by an ulp.
+  HitPoints h = random_hit_points(34);
+  const HitPointKdTree fast(h.p, h.r, Tier::fast);
+  h.r[1234] = next_up(h.r[1234]);
+  EXPECT_FALSE(HitPointKdTree(h.p, h.r, Tier::plain).same_tree_as(fast));
+  size_t mismatches = 0;
+  const HitPointKdTree plain(h.p, h.r, Tier::plain);
+  for (const Vec3& q : random_queries(h, 35, 2000)) {
+    if (tree_containing(plain, q) != brute_containing(h, q)) ++mismatches;
+    if (tree_within(plain, q, 0.05f) != brute_within(h, q, 0.05f)) ++mismatches;
+  }
+  EXPECT_EQ(mismatches, 0u);
 }
 
 TEST(HitPointKdTree, SignedGridMatchesBruteForce) {
@@ -417,19 +457,21 @@ TEST(HitPointKdTree, BuildFromFunctionsIsTheSameTree) {
 
 // A build that throws leaves no tree behind (not the old one, not a part).
 TEST(HitPointKdTree, FailedBuildLeavesTheTreeEmpty) {
-  HitPoints h = random_hit_points(19);
-  HitPointKdTree tree(h.p, h.r);
-  h.p[5000].y = std::numeric_limits<Real>::quiet_NaN();
-  EXPECT_THROW(tree.build(h.p, h.r), std::invalid_argument);
-  EXPECT_TRUE(tree.empty());
-  EXPECT_EQ(tree.node_count(), 0u);
-  EXPECT_FALSE(any_within(tree, h.p[0], 1));
-  h.p[5000].y = 0;
-  h.r[7000] = -1;
-  tree.build(h.p, std::vector<Real>(h.p.size(), 0.1f));
-  EXPECT_THROW(tree.build(h.p, h.r), std::invalid_argument);
-  EXPECT_TRUE(tree.empty());
-  EXPECT_FALSE(any_within(tree, h.p[0], 1));
+  for (Tier tier : {Tier::fast, Tier::plain}) {
+    HitPoints h = random_hit_points(19);
+    HitPointKdTree tree(h.p, h.r, tier);
+    h.p[5000].y = std::numeric_limits<Real>::quiet_NaN();
+    EXPECT_THROW(tree.build(h.p, h.r, tier), std::invalid_argument);
+    EXPECT_TRUE(tree.empty());
+    EXPECT_EQ(tree.node_count(), 0u);
+    EXPECT_FALSE(any_within(tree, h.p[0], 1));
+    h.p[5000].y = 0;
+    h.r[7000] = -1;
+    tree.build(h.p, std::vector<Real>(h.p.size(), 0.1f), tier);
+    EXPECT_THROW(tree.build(h.p, h.r, tier), std::invalid_argument);
+    EXPECT_TRUE(tree.empty());
+    EXPECT_FALSE(any_within(tree, h.p[0], 1));
+  }
 }
 
 TEST(HitPointKdTree, BadInputThrows) {

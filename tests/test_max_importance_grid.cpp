@@ -7,6 +7,9 @@
 // far outside, the empty grid, and the refusals; and the layout's own
 // cases: in_ball4 against in_ball, m between two floats (the rounded-up
 // copies), padding lanes of partial blocks, buckets shared by many cells.
+// The plain tier's M(p) (max_importance_plain.h) is held to the grid's
+// answer, bit for bit, on the same clouds, lattices, radii and points at
+// the radius (BothTiers).
 // The grid's gather (for_each_containing_facing, each hit point with its own
 // radius) against the brute force of Eq. (3)'s rule: every point visited
 // exactly once, none twice, on the same clouds, at the radius, with two
@@ -23,6 +26,7 @@
 
 #include "hitpoints/hit_point_kdtree.h"
 #include "hitpoints/in_ball4.h"
+#include "hitpoints/max_importance_plain.h"
 #include "math/rng.h"
 
 namespace ps {
@@ -70,12 +74,35 @@ Cloud random_cloud(Rng& rng, int n, int levels, bool on_planes) {
   return c;
 }
 
+// The grid and the plain tier's M(p) over the same hit points
+// (max_importance_plain.h: every hit point within r visited through the
+// kd-tree): ask() checks that the two agree bit for bit, then returns the
+// grid's answer.
+struct BothTiers {
+  MaxImportanceGrid grid;
+  HitPointKdTree tree;
+  const std::vector<HitPoint>& hps;
+  const std::vector<double>& m;
+  Real r;
+  BothTiers(const std::vector<HitPoint>& h, const std::vector<double>& mm, Real rr) : hps(h), m(mm), r(rr) {
+    grid.build(hps, m, r);
+    std::vector<Vec3> positions;
+    for (const HitPoint& hp : hps) positions.push_back(hp.p);
+    tree.build(positions, std::vector<Real>(positions.size(), Real(0)), Tier::plain);
+  }
+  double ask(const Vec3& q, const Vec3& w, double best) const {
+    const double from_grid = grid.max_facing_within(q, w, best);
+    const double plain = max_importance_within(tree, hps, m, q, w, r, best);
+    EXPECT_EQ(from_grid, plain) << "grid and plain tier differ at q = (" << q.x << ", " << q.y << ", " << q.z << ")";
+    return from_grid;
+  }
+};
+
 // Compares grid and brute force on `queries` queries near the points
 // (jittered copies of hit points) and uniform in a box around them, with
 // `best` 0 or random.
 int compare_on_queries(const Cloud& c, Real r, Rng& rng, int queries) {
-  MaxImportanceGrid grid;
-  grid.build(c.hps, c.m, r);
+  const BothTiers grid(c.hps, c.m, r);
   int found = 0;
   for (int i = 0; i < queries; ++i) {
     Vec3 q;
@@ -88,7 +115,7 @@ int compare_on_queries(const Cloud& c, Real r, Rng& rng, int queries) {
     Vec3 w = random_unit(rng);
     double best = i % 3 == 0 ? double(rng.uniform()) : 0.0;
     double expected = brute_force(c.hps, c.m, r, q, w, best);
-    double got = grid.max_facing_within(q, w, best);
+    double got = grid.ask(q, w, best);
     EXPECT_EQ(got, expected) << "query " << i << " r " << r;
     found += expected > best;
   }
@@ -143,11 +170,10 @@ TEST(MaxImportanceGrid, PointsExactlyAtTheRadiusCount) {
       std::vector<HitPoint> hps = {HitPoint{at, w, Rgb(), 0, 0}, HitPoint{beyond, w, Rgb(), 0, 1},
                                    HitPoint{behind, -w, Rgb(), 0, 2}};
       std::vector<double> m = {0.5, 0.9, 0.8};
-      MaxImportanceGrid grid;
-      grid.build(hps, m, r);
-      EXPECT_EQ(grid.max_facing_within(q, w, 0.0), 0.5) << "axis " << axis << " sign " << sign;
-      EXPECT_EQ(grid.max_facing_within(q, -w, 0.0), 0.8) << "axis " << axis << " sign " << sign;
-      EXPECT_EQ(grid.max_facing_within(q, Vec3(0, 1, 0), 0.0), 0.0);  // dot = 0 does not face
+      const BothTiers grid(hps, m, r);
+      EXPECT_EQ(grid.ask(q, w, 0.0), 0.5) << "axis " << axis << " sign " << sign;
+      EXPECT_EQ(grid.ask(q, -w, 0.0), 0.8) << "axis " << axis << " sign " << sign;
+      EXPECT_EQ(grid.ask(q, Vec3(0, 1, 0), 0.0), 0.0);  // dot = 0 does not face
     }
   }
 }
@@ -171,12 +197,11 @@ TEST(MaxImportanceGrid, PointsAtTheRadiusAroundRandomQueries) {
     c.hps.push_back(HitPoint{p, Vec3(0, 1, 0), Rgb(), 0, i});
     c.m.push_back(1.0 + double(i % 7));
   }
-  MaxImportanceGrid grid;
-  grid.build(c.hps, c.m, r);
+  const BothTiers grid(c.hps, c.m, r);
   for (size_t i = 0; i < queries.size(); ++i) {
     double expected = brute_force(c.hps, c.m, r, queries[i], Vec3(0, 1, 0), 0.0);
     ASSERT_GE(expected, c.m[i]);  // its own point at exactly r counts
-    ASSERT_EQ(grid.max_facing_within(queries[i], Vec3(0, 1, 0), 0.0), expected) << "query " << i;
+    ASSERT_EQ(grid.ask(queries[i], Vec3(0, 1, 0), 0.0), expected) << "query " << i;
   }
 }
 
@@ -194,8 +219,7 @@ TEST(MaxImportanceGrid, EqualsBruteForceOnLattices) {
           c.m.push_back(double((i * 7 + j * 3 + k) & 3));
           ++pixel;
         }
-    MaxImportanceGrid grid;
-    grid.build(c.hps, c.m, r);
+    const BothTiers grid(c.hps, c.m, r);
     int raised = 0;
     for (int i = -14; i <= 14; ++i)
       for (int j = -14; j <= 14; ++j)
@@ -203,7 +227,7 @@ TEST(MaxImportanceGrid, EqualsBruteForceOnLattices) {
           Vec3 q(Real(i) * r / 4, Real(j) * r / 4, Real(k) * r / 4);
           for (const Vec3& w : {Vec3(0, 1, 0), Vec3(0, 0, 1), Vec3(Real(0.6), 0, Real(-0.8))}) {
             double expected = brute_force(c.hps, c.m, r, q, w, 0.0);
-            ASSERT_EQ(grid.max_facing_within(q, w, 0.0), expected) << "r " << r << " q " << i << " " << j << " " << k;
+            ASSERT_EQ(grid.ask(q, w, 0.0), expected) << "r " << r << " q " << i << " " << j << " " << k;
             raised += expected > 0;
           }
         }
@@ -223,14 +247,13 @@ TEST(MaxImportanceGrid, EqualsBruteForceForZeroTinyAndHugeRadii) {
     c.m.push_back(double(j % 5));
   }
   for (Real r : {Real(0), tiny, Real(1e-23), Real(1e3)}) {
-    MaxImportanceGrid grid;
-    grid.build(c.hps, c.m, r);
+    const BothTiers grid(c.hps, c.m, r);
     int raised = 0;
     for (const HitPoint& hp : c.hps)
       for (const Vec3& d : {Vec3(0, 0, 0), Vec3(Real(1e-24), 0, 0), Vec3(0, Real(-2e-23), 0), Vec3(Real(1e-40), 0, 0)}) {
         Vec3 q = hp.p + d;
         double expected = brute_force(c.hps, c.m, r, q, Vec3(0, 0, 1), 0.0);
-        EXPECT_EQ(grid.max_facing_within(q, Vec3(0, 0, 1), 0.0), expected) << "r " << r;
+        EXPECT_EQ(grid.ask(q, Vec3(0, 0, 1), 0.0), expected) << "r " << r;
         raised += expected > 0;
       }
     EXPECT_GT(raised, 0) << "r " << r;

@@ -166,6 +166,30 @@ TEST(Mutation, DocumentedDrawOrder) {
   EXPECT_EQ(rng.next_u32(), replay.next_u32());  // exactly 1 draw per coordinate
 }
 
+// The plain tier's move (one coordinate at a time) and the fast tier's (a
+// group at a time) make the same numbers bit for bit and spend the same
+// draws, for every length around the group's size (partial groups), every
+// d from the clamp's ends, and numbers at 0 and just below 1 (the wraps).
+TEST(Mutation, PlainAndGroupedMovesMakeTheSameNumbers) {
+  Rng values(44);
+  for (double d : {kMinMutationSize, 0.01, 0.3, 1.0, kMaxMutationSize}) {
+    const float exponent = mutation_exponent_in_float(d);
+    for (size_t n : {size_t(1), size_t(7), size_t(8), size_t(9), size_t(17), size_t(69)}) {
+      std::vector<Real> u(n), fast(n), plain(n);
+      for (int rep = 0; rep < 200; ++rep) {
+        for (size_t j = 0; j < n; ++j) u[j] = values.uniform();
+        u[0] = rep % 2 ? Real(0) : next_down(Real(1));
+        Rng a(uint64_t(rep) * 31 + n), b(uint64_t(rep) * 31 + n);
+        move_state_numbers(a, exponent, u.data(), fast.data(), n);
+        move_state_numbers_plain(b, exponent, u.data(), plain.data(), n);
+        for (size_t j = 0; j < n; ++j)
+          ASSERT_EQ(real_to_bits(fast[j]), real_to_bits(plain[j])) << "d " << d << " n " << n << " j " << j;
+        ASSERT_EQ(a.next_u32(), b.next_u32()) << "d " << d << " n " << n;  // the same draws spent
+      }
+    }
+  }
+}
+
 // One 32-bit draw: the sign from its lowest bit, xi from its top 24 bits
 // (the float rng.uniform() makes of the same draw).
 TEST(Mutation, OneDrawGivesTheSignAndXi) {

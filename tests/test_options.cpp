@@ -91,6 +91,23 @@ TEST(Options, ARepeatedOptionIsRefused) {
   }
 }
 
+// --plain selects the plain tier for the commands that trace, and every
+// method of render reads it; without it, the fast tier.
+TEST(Options, PlainSelectsThePlainTier) {
+  for (const char* method : {"pt", "ups", "rapt", "ours", "eyelight"}) {
+    const Args plain = parse_args("render", {"s.gltf", "--method", method, "--plain"}, 1);
+    EXPECT_EQ(tier_of(plain), Tier::plain) << method;
+    EXPECT_EQ(plain.values.at("--plain"), "1") << method;
+    const Args fast = parse_args("render", {"s.gltf", "--method", method}, 1);
+    EXPECT_EQ(tier_of(fast), Tier::fast) << method;
+    EXPECT_EQ(fast.values.at("--plain"), "") << method;
+  }
+  EXPECT_EQ(tier_of(parse_args("trace-rays", {"s.gltf", "a.rays", "b.hits", "--plain"}, 3)), Tier::plain);
+  EXPECT_EQ(tier_of(parse_args("trace-photons", {"s.gltf", "a.u", "b.photons", "--plain"}, 3)), Tier::plain);
+  EXPECT_THROW(parse_args("compare", {"a.exr", "b.exr", "--plain"}, 2), InputError);
+  EXPECT_THROW(parse_args("render", {"s.gltf", "--plain=1"}, 1), InputError);
+}
+
 // `-x` used to count as a second scene ("expected 1 argument(s), got 2").
 TEST(Options, AnUnknownDashWordIsAnUnknownOption) {
   const std::string dir = scratch_dir("options-dash");

@@ -205,7 +205,7 @@ int run_render(const Args& args) {
   check_renderable(scene, camera_index);
 
   Timer build_timer;
-  Bvh bvh(scene.triangles, scene.degenerate);
+  Bvh bvh(scene.triangles, scene.degenerate, tier_of(args));
   double build_seconds = build_timer.seconds();
   EmitterTable emitters = build_emitter_table(scene);
   RenderContext ctx{scene, bvh, emitters, scene.cameras[size_t(camera_index)], width, height};

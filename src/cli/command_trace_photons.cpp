@@ -77,7 +77,7 @@ int run_trace_photons(const Args& args) {
                        std::to_string(photon_path_dimension(max_depth)));
   }
 
-  Bvh bvh(scene.triangles, scene.degenerate);
+  Bvh bvh(scene.triangles, scene.degenerate, tier_of(args));
   const Camera no_camera;  // photon paths never read it
   const RenderContext ctx{scene, bvh, emitters, no_camera, 1, 1};
   PhotonDeposits out;

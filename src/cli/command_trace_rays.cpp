@@ -23,7 +23,7 @@ int run_trace_rays(const Args& args) {
   for (const std::string& w : scene.warnings) std::fprintf(stderr, "%s: warning: %s\n", args.positional[0].c_str(), w.c_str());
   std::vector<Ray> rays = read_rays(args.positional[1]);
   Timer build_timer;
-  Bvh bvh(scene.triangles, scene.degenerate);
+  Bvh bvh(scene.triangles, scene.degenerate, tier_of(args));
   double build_seconds = build_timer.seconds();
   std::vector<Hit> hits;
   TraceStats stats = trace_batch(bvh, rays, &hits);

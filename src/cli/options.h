@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "util/option_table.h"
+#include "util/tier.h"
 
 namespace ps {
 
@@ -49,6 +50,9 @@ struct Args {
   std::set<std::string> given_;
   friend Args parse_args(const std::string&, const std::vector<std::string>&, size_t);
 };
+
+// --plain: the tier of the structures a command runs on (util/tier.h).
+inline Tier tier_of(const Args& args) { return args.flag(option::plain) ? Tier::plain : Tier::fast; }
 
 // Throws InputError as listed above (`positional_count` arguments expected).
 Args parse_args(const std::string& command, const std::vector<std::string>& argv, size_t positional_count);

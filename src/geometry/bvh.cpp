@@ -1,3 +1,6 @@
+// The 8-wide walk of the BVH: the same answers as bvh_plain.cpp's walk of
+// the binary tree, bit for bit, in fewer node visits (why, and what it
+// gave: notes/speed.md, "BVH").
 #include "geometry/bvh.h"
 
 #include <cmath>
@@ -8,6 +11,7 @@
 #include <utility>
 
 #include "geometry/aabb.h"
+#include "geometry/bvh_plain.h"
 #include "geometry/bvh_wide_slab.h"
 #include "geometry/triangle_intersect.h"
 #include "geometry/triangle_intersect4.h"
@@ -15,29 +19,11 @@
 
 namespace ps {
 
-// Closest-hit tie rule: of two hits at the same t (a shared edge, coincident
-// triangles) the lower scene triangle number wins. The BVH and the brute
-// force both use it, so their answers agree bit for bit whatever order the
-// traversal visits the triangles in.
-//
-// Box pruning margin: a triangle's computed t and its box's computed entry
-// distance carry independent rounding errors, so a node whose entry lies a
-// few ulps beyond the current closest t may still hold a hit at that very t
-// (a tie) or just before it. Nodes are therefore pruned against [tmin, tmax]
-// widened by this relative margin; the triangle test itself still applies
-// the exact interval. 2^-10 costs nothing measurable and exceeds the
-// rounding error of t except for rays almost parallel to a surface.
-constexpr Real kPruneMargin = Real(0x1p-10);
-
 namespace {
 
 bool traceable(const std::vector<Triangle>& triangles, const std::vector<uint8_t>& degenerate, size_t t) {
   bool flagged = t < degenerate.size() && degenerate[t] != 0;
   return !flagged && has_unit_normal(triangles[t]);
-}
-
-bool closer(const TriangleHit& h, int32_t number, const TriangleHit& best, int32_t best_number) {
-  return best_number < 0 || h.t < best.t || (h.t == best.t && number < best_number);
 }
 
 // A child waiting on the traversal stack: a wide node (count 0) or a leaf,
@@ -60,42 +46,34 @@ constexpr int kWideStackSize = (kBvhWidth - 1) * kBvhStackSize + 1;
 // others deferred with their entry distance, which is compared again with
 // the then current tmax when they are taken up (a child entered beyond it
 // would fail its slab test now). Which children are visited first changes
-// no answer (the tie rule above), only the time. `leaves` (the leaves'
-// data, leaf_start) is read only to prefetch: a pushed child's first cache
-// lines are requested when it is pushed, so that the loads of the node walked first overlap with those of
-// its siblings (8 % more rays per second on the 129K-triangle Cornell, no
-// change on the small scenes).
+// no answer (the tie rule of bvh_plain.h), only the time. `leaves` (the
+// leaves' data, leaf_start) is read only to prefetch: a pushed child's
+// first cache lines are requested when it is pushed, so that the loads of
+// the node walked first overlap with those of its siblings.
 template <class VisitLeaf>
 void traverse(const std::vector<BvhWideNode>& nodes, const char* leaves, const Ray& ray,
               const Real& tmax, VisitLeaf visit_leaf) {
   if (nodes.empty()) return;
   WideSlabRay slab(ray);
-  __m128 prune_tmin = _mm_set1_ps(ray.tmin - std::abs(ray.tmin) * kPruneMargin);
+  const float prune_tmin = pruning_tmin(ray.tmin);
   PendingChild stack[kWideStackSize];
   int size = 0;
   uint32_t current = 0;
   for (;;) {
     const BvhWideNode& node = nodes[current];
     float entry[kBvhWidth];
-    __m128 prune_tmax = _mm_set1_ps(tmax + tmax * kPruneMargin);
-    int hit = wide_slab_test(node, slab, prune_tmin, prune_tmax, entry) & ((1 << node.children) - 1);
+    int hit = wide_slab_test(node, slab, prune_tmin, pruning_tmax(tmax), entry) & ((1 << node.children) - 1);
     // Push the children hit, sorted as they come so that the nearest is on
-    // top (insertion sort: mostly 1 to 3 of them). Against slot order,
-    // nearest first gave 12 % more rays per second at 129K triangles (none
-    // lost on the small scenes) and 1-3 % more path tracer samples (its
-    // shadow rays too). A loop over the set bits (count trailing zeros)
-    // instead of over the slots was 8 % slower; going straight to a single
-    // interior child hit, without the stack, gained nothing.
+    // top (insertion sort: mostly 1 to 3 of them), so that the nearest
+    // hit found first shrinks tmax for the rest.
     int base = size;
     for (int i = 0; i < kBvhWidth; ++i) {
       if ((hit >> i & 1) == 0) continue;
       PendingChild c{node.offset[i], node.count[i], entry[i]};
-      if (c.count == 0) {
-        const char* lines = reinterpret_cast<const char*>(&nodes[c.offset]);
-        for (size_t line = 0; line < sizeof(BvhWideNode); line += 64) _mm_prefetch(lines + line, _MM_HINT_T0);
-      } else {
-        _mm_prefetch(leaves + size_t(c.offset) * sizeof(Triangle), _MM_HINT_T0);
-      }
+      if (c.count == 0)
+        prefetch_lines(&nodes[c.offset], sizeof(BvhWideNode));
+      else
+        prefetch_lines(leaves + size_t(c.offset) * sizeof(Triangle), 1);
       int k = size++;
       while (k > base && stack[k - 1].entry < c.entry) {
         stack[k] = stack[k - 1];
@@ -107,7 +85,7 @@ void traverse(const std::vector<BvhWideNode>& nodes, const char* leaves, const R
     for (;;) {
       if (size == 0) return;
       PendingChild c = stack[--size];
-      if (c.entry > tmax + tmax * kPruneMargin) continue;
+      if (c.entry > pruning_tmax(tmax)) continue;
       if (c.count == 0) {
         current = c.offset;
         break;
@@ -119,7 +97,7 @@ void traverse(const std::vector<BvhWideNode>& nodes, const char* leaves, const R
 
 }  // namespace
 
-Bvh::Bvh(const std::vector<Triangle>& triangles, const std::vector<uint8_t>& degenerate) {
+Bvh::Bvh(const std::vector<Triangle>& triangles, const std::vector<uint8_t>& degenerate, Tier tier) : tier_(tier) {
   // The scene reader refuses more (gltf_reader.cpp), naming the file.
   if (triangles.size() > size_t(std::numeric_limits<int32_t>::max())) {
     throw RunError("BVH: more triangles than 32-bit triangle numbers can hold");
@@ -136,13 +114,18 @@ Bvh::Bvh(const std::vector<Triangle>& triangles, const std::vector<uint8_t>& deg
   if (bvh_wide_depth(nodes_) > kBvhStackSize) {
     throw RunError("BVH deeper than its traversal stack");
   }
+  triangle_count_ = tree.triangles.size();
+  if (tier == Tier::plain) {  // the wide tree is kept for node_count() alone
+    binary_ = std::move(tree);
+    scene_triangles_ = triangles;
+    return;
+  }
   if (!block_leaves) {
     for (uint32_t number : tree.triangles) {
       triangles_.push_back(triangles[number]);
       numbers_.push_back(int32_t(number));
       normals_.push_back(unit_normal(triangles[number]));
     }
-    triangle_count_ = tree.triangles.size();
     return;
   }
   // Every leaf starts a block of 4 (TriangleBlock4): the tree-order arrays
@@ -174,7 +157,6 @@ Bvh::Bvh(const std::vector<Triangle>& triangles, const std::vector<uint8_t>& deg
       if (node.count[i] != 0) node.offset[i] = padded_first[node.offset[i]];
     }
   }
-  triangle_count_ = tree.triangles.size();
 }
 
 namespace {
@@ -197,7 +179,7 @@ inline const char* leaf_start(const std::vector<TriangleBlock4>& blocks, const s
 // at a time in a tree without blocks (kBvhBlockLeavesFrom), a block of 4 at
 // a time in a tree with them (kBlocks). All lanes of a block see the tmax
 // of the block's start, which changes no answer: a lane beyond a hit found
-// meanwhile loses to it in `closer`.
+// meanwhile loses to it in `closer_hit`.
 template <int kz, bool kBlocks>
 bool closest_hit(const std::vector<BvhWideNode>& nodes, const std::vector<TriangleBlock4>& blocks,
                  const std::vector<Triangle>& triangles, const std::vector<int32_t>& numbers, const Ray& ray,
@@ -212,7 +194,7 @@ bool closest_hit(const std::vector<BvhWideNode>& nodes, const std::vector<Triang
       for (uint32_t i = first; i < first + count; ++i) {
         TriangleHit h;
         if (intersect_triangle_along<kz>(wr, ray.tmin, tmax, triangles[i], &h) &&
-            closer(h, numbers[i], *best, best_number)) {
+            closer_hit(h, numbers[i], *best, best_number)) {
           *best = h;
           best_number = numbers[i];
           *best_index = i;
@@ -241,7 +223,7 @@ bool closest_hit(const std::vector<BvhWideNode>& nodes, const std::vector<Triang
             continue;
           }
           uint32_t i = base + uint32_t(j);
-          if (closer(h, numbers[i], *best, best_number)) {
+          if (closer_hit(h, numbers[i], *best, best_number)) {
             *best = h;
             best_number = numbers[i];
             *best_index = i;
@@ -293,6 +275,7 @@ bool any_hit(const std::vector<BvhWideNode>& nodes, const std::vector<TriangleBl
 }  // namespace
 
 bool Bvh::intersect(const Ray& ray, Hit* hit) const {
+  if (tier_ == Tier::plain) return intersect_binary_bvh(binary_, scene_triangles_, ray, hit);
   WatertightRay wr;
   if (!make_watertight_ray(ray, &wr)) return false;
   TriangleHit best;
@@ -313,6 +296,7 @@ bool Bvh::intersect(const Ray& ray, Hit* hit) const {
 }
 
 bool Bvh::occluded(const Ray& ray) const {
+  if (tier_ == Tier::plain) return occluded_binary_bvh(binary_, scene_triangles_, ray);
   WatertightRay wr;
   if (!make_watertight_ray(ray, &wr)) return false;
   if (blocks_.empty()) {
@@ -335,7 +319,7 @@ bool intersect_brute_force(const std::vector<Triangle>& triangles, const std::ve
     if (!traceable(triangles, degenerate, t)) continue;
     TriangleHit h;
     if (intersect_triangle(wr, ray.tmin, ray.tmax, triangles[t], &h) &&
-        closer(h, int32_t(t), best, best_number)) {
+        closer_hit(h, int32_t(t), best, best_number)) {
       best = h;
       best_number = int32_t(t);
     }

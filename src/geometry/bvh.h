@@ -1,7 +1,9 @@
 // Bounding volume hierarchy over a list of triangles (hand-written, pbrt
-// style): binned SAH build of a binary tree, collapsed into an 8-wide tree
-// (geometry/bvh_wide.h) whose child boxes are tested 4 at a time in SSE
-// lanes, traversed with a small fixed stack, nearest child first.
+// style): binned SAH build of a binary tree (bvh_build.h). The plain tier
+// walks that tree one node at a time (bvh_plain.h: read it first); the
+// fast tier, the default, walks it collapsed into an 8-wide tree
+// (bvh_wide.h) whose child boxes are tested 4 at a time in SSE lanes,
+// nearest child first (bvh.cpp). Both give the same hits, bit for bit.
 // Degenerate triangles are left out; every other triangle keeps its number
 // (its index in the list) in the hits.
 //
@@ -10,17 +12,19 @@
 // (no unit normal; has_unit_normal in geometry/triangle_intersect.h). Of
 // two hits at the same t (a shared edge, coincident triangles) the lower
 // triangle number wins, so the BVH and the brute force return the same hit
-// bit for bit whatever the visiting order.
+// bit for bit whatever the visiting order (bvh_plain.h).
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
+#include "geometry/bvh_build.h"
 #include "geometry/bvh_wide.h"
 #include "geometry/hit.h"
 #include "geometry/ray.h"
 #include "geometry/triangle.h"
 #include "geometry/triangle_intersect4.h"
+#include "util/tier.h"
 
 namespace ps {
 
@@ -28,8 +32,9 @@ class Bvh {
  public:
   // Builds over the non-degenerate triangles; degenerate[t] != 0 leaves
   // triangle t out (the list may be shorter than the triangles: missing
-  // entries count as 0). Positions are copied.
-  Bvh(const std::vector<Triangle>& triangles, const std::vector<uint8_t>& degenerate);
+  // entries count as 0). Positions are copied. The tier picks the walk
+  // (util/tier.h); the trees are the same in both, node_count() too.
+  Bvh(const std::vector<Triangle>& triangles, const std::vector<uint8_t>& degenerate, Tier tier = Tier::fast);
 
   // Closest hit with ray.tmin <= t <= ray.tmax; fills *hit (position,
   // error bound, unit geometric normal) and returns true, or returns false.
@@ -40,8 +45,14 @@ class Bvh {
 
   size_t node_count() const { return nodes_.size(); }  // wide nodes
   size_t triangle_count() const { return triangle_count_; }  // in the tree (degenerate ones excluded)
+  Tier tier() const { return tier_; }
 
  private:
+  Tier tier_;
+  // The plain tier's: the binary tree and the triangles its leaves number.
+  BvhTree binary_;
+  std::vector<Triangle> scene_triangles_;
+  // The fast tier's:
   std::vector<BvhWideNode> nodes_;  // the 8-wide tree the queries walk (kBvhWidth)
   // Tree order; in a tree of kBvhBlockLeavesFrom triangles or more, each
   // leaf padded to whole blocks of 4 (its first triangle repeated), a

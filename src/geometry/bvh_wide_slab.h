@@ -13,6 +13,8 @@
 
 #include <emmintrin.h>
 
+#include <cstddef>
+
 #include "geometry/aabb.h"
 #include "geometry/bvh_wide.h"
 #include "geometry/ray.h"
@@ -39,8 +41,7 @@ struct WideSlabRay {
   }
 };
 
-// Tests the node's boxes against [tmin, tmax] (both inclusive, in all
-// lanes); returns a bit per box that the ray's segment overlaps (bit i for
+// Tests the node's boxes against [tmin, tmax] (both inclusive); returns a bit per box that the ray's segment overlaps (bit i for
 // child i, unused slots included: the caller masks them) and stores each
 // box's entry distance max(tmin, near slab distances) in entry[].
 //
@@ -50,12 +51,13 @@ struct WideSlabRay {
 // slab's plane with a zero direction component) keeps the running value,
 // as std::max(t0, x) / std::min(t1, x) do in the scalar test. Otherwise
 // _mm_max_ps(x, t0) is x > t0 ? x : t0, the value std::max gives.
-inline int wide_slab_test(const BvhWideNode& node, const WideSlabRay& r, __m128 tmin, __m128 tmax,
+inline int wide_slab_test(const BvhWideNode& node, const WideSlabRay& r, float tmin, float tmax,
                           float entry[kBvhWidth]) {
   const __m128 far_scale = _mm_set1_ps(kSlabFarScale);
+  const __m128 tmin4 = _mm_set1_ps(tmin), tmax4 = _mm_set1_ps(tmax);
   int hit = 0;
   for (int group = 0; group < kBvhWidth; group += 4) {
-    __m128 t0 = tmin, t1 = tmax;
+    __m128 t0 = tmin4, t1 = tmax4;
     for (int axis = 0; axis < 3; ++axis) {
       __m128 near_plane = _mm_load_ps(node.bounds[axis][r.near_side[axis]] + group);
       __m128 far_plane = _mm_load_ps(node.bounds[axis][1 - r.near_side[axis]] + group);
@@ -68,6 +70,14 @@ inline int wide_slab_test(const BvhWideNode& node, const WideSlabRay& r, __m128 
     hit |= _mm_movemask_ps(_mm_cmple_ps(t0, t1)) << group;
   }
   return hit;
+}
+
+// Asks for the cache lines of [p, p + bytes) ahead of their use: a hint that
+// changes no answer (the traversal asks it for the children it defers, so
+// that their loads overlap with the walk of the nearest one).
+inline void prefetch_lines(const void* p, size_t bytes) {
+  const char* c = static_cast<const char*>(p);
+  for (size_t line = 0; line < bytes; line += 64) _mm_prefetch(c + line, _MM_HINT_T0);
 }
 
 }  // namespace ps

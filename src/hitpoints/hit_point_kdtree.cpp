@@ -1,16 +1,19 @@
+// The fast build of the hit point kd-tree: the same tree as
+// hit_point_kdtree_plain.cpp's median splits, node for node, without
+// comparing points (why: notes/speed.md, "Hit point kd-tree").
+//
+// The build sorts the points once per axis (a stable radix sort of the
+// coordinates' bits in hit point order) and keeps each subtree's points in
+// all three orders: a node's bounds are the ends of its ranges, its median
+// split is the first half of one range, and the other two are split by a
+// stable partition. A node whose halves are leaves splits no order: the
+// leaves are marked, their points placed in one pass in hit point order
+// (no sort per leaf), and their bounds and r_max taken from those points.
 #include "hitpoints/hit_point_kdtree.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-
-// Why pruning never loses a point that in_ball() accepts: for p inside a
-// node's bounds, the clamped point c = min(max(q, lo), hi) lies, per axis,
-// between q and p, so |q.x - c.x| <= |q.x - p.x| exactly. Rounding is
-// monotone, so the computed difference, its square and the sum of squares
-// for c are each <= those for p, and r_j <= r_max gives r_j^2 <= r_max^2
-// after rounding too. Hence in_ball(q, p, r_j) implies may_reach(q, node,
-// r_max): the tree and brute force agree bit for bit, on the radius too.
 
 namespace ps {
 
@@ -20,14 +23,14 @@ bool valid_radius(Real r) { return r >= 0 && std::isfinite(r); }
 
 }  // namespace
 
-void HitPointKdTree::build(const std::vector<Vec3>& positions, const std::vector<Real>& radii) {
+void HitPointKdTree::build(const std::vector<Vec3>& positions, const std::vector<Real>& radii, Tier tier) {
   if (positions.size() != radii.size()) {
     nodes_.clear();
     points_.clear();
     throw std::invalid_argument("hit point kd-tree: positions and radii differ in number");
   }
   build(
-      positions.size(), [&](size_t j) { return positions[j]; }, [&](size_t j) { return radii[j]; });
+      positions.size(), [&](size_t j) { return positions[j]; }, [&](size_t j) { return radii[j]; }, tier);
 }
 
 void HitPointKdTree::start_build(size_t n) {

@@ -6,25 +6,23 @@
 // follows it, the second is found by index. Each node splits its points at
 // the median along the largest axis of their bounds (ties broken by hit
 // point number, so one input gives one tree), down to leaves of at most
-// kLeafSize points. The build sorts the points once per axis (a stable
-// radix sort of the coordinates' bits in hit point order) and keeps each
-// subtree's points in all three orders: a node's bounds are the ends of
-// its ranges, its median split is the first half of one range, and the
-// other two are split by a stable partition, so no node compares points.
-// A node whose halves are leaves splits no order: the leaves are marked,
-// their points placed in one pass in hit point order (no sort per leaf),
-// and their bounds and r_max taken from those points. Every node keeps
-// the bounds of its points and the largest radius r_max in its subtree; a
-// query q reaches into a subtree only if q lies within r_max of those
-// bounds, i.e. inside the bounds inflated by r_max.
+// kLeafSize points, each leaf's points in hit point order. Every node
+// keeps the bounds of its points and the largest radius r_max in its
+// subtree; a query q reaches into a subtree only if q lies within r_max of
+// those bounds, i.e. inside the bounds inflated by r_max.
+//
+// Two builds make this one tree, node for node: the plain tier's median
+// splits by std::nth_element (hit_point_kdtree_plain.cpp: read it first),
+// and the fast tier's, from the points sorted once per axis
+// (hit_point_kdtree.cpp). The queries below are shared.
 //
 // Containment is the closed ball: q is within r of p when |q - p| <= r, so
 // a point exactly on the radius counts (pbrt's SPPM does the same), and a
 // hit point of radius 0 still receives a photon landing exactly on it.
 // The one definition is in_ball() below, in Real arithmetic; brute force
 // with in_ball() gives exactly the tree's answers, because the pruning test
-// is in_ball() itself applied to the nearest point of a node's bounds (see
-// the .cpp).
+// is in_ball() itself applied to the nearest point of a node's bounds
+// (hit_point_kdtree_plain.cpp gives the argument).
 //
 // Positions and radii are Real (float), like every position in the
 // renderer: the photon's landing point arrives as Real, and the radius
@@ -36,7 +34,7 @@
 // receive a photon landing at q: Eq. (3)'s "within R_i(S)"),
 // any_containing_if (the same, stopping at the first accepted one: RAPT's
 // V(p)), for_each_within (the hit points within a fixed distance d: Eq.
-// (8)'s neighbours; M(p) comes from MaxImportanceGrid) and any_within_if
+// (8)'s neighbours, and M(p) in max_importance_plain.h) and any_within_if
 // (is an accepted hit point within the fixed visibility radius: U(p),
 // Section 4.3). Callbacks are templates, inlined into the traversal: no
 // std::function in the photon pass's inner loop.
@@ -47,6 +45,7 @@
 #include <vector>
 
 #include "math/vec3.h"
+#include "util/tier.h"
 
 namespace ps {
 
@@ -63,24 +62,27 @@ class HitPointKdTree {
   static constexpr uint32_t kLeafSize = 16;
 
   HitPointKdTree() = default;  // the empty tree: every query finds nothing
-  HitPointKdTree(const std::vector<Vec3>& positions, const std::vector<Real>& radii) {
-    build(positions, radii);
+  HitPointKdTree(const std::vector<Vec3>& positions, const std::vector<Real>& radii, Tier tier = Tier::fast) {
+    build(positions, radii, tier);
   }
 
   // Builds over hit points j = 0 .. n-1 at positions[j] with radii[j],
   // replacing the old tree (its memory is reused). Positions must be
   // finite, radii finite and >= 0, the two vectors of one size (fewer than
   // 2^32 points); otherwise std::invalid_argument, and the tree is left
-  // empty.
-  void build(const std::vector<Vec3>& positions, const std::vector<Real>& radii);
+  // empty. The tier picks the build; the tree is the same.
+  void build(const std::vector<Vec3>& positions, const std::vector<Real>& radii, Tier tier = Tier::fast);
 
   // The same tree with hit point j at position_of(j) and radius radius_of(j),
   // j = 0 .. n-1, read once each (no copy of the inputs is made first).
   template <typename PositionOf, typename RadiusOf>
-  void build(size_t n, PositionOf&& position_of, RadiusOf&& radius_of) {
+  void build(size_t n, PositionOf&& position_of, RadiusOf&& radius_of, Tier tier = Tier::fast) {
     start_build(n);
     for (size_t j = 0; j < n; ++j) add_point(uint32_t(j), position_of(j), radius_of(j));
-    finish_build();
+    if (tier == Tier::plain)
+      build_by_median_splits();
+    else
+      finish_build();
   }
 
   // Calls visit(j), j the uint32_t hit point number, for every hit point
@@ -112,6 +114,11 @@ class HitPointKdTree {
   // The largest radius of any hit point (0 for the empty tree): the root's
   // subtree maximum.
   Real max_radius() const { return nodes_.empty() ? Real(0) : nodes_[0].r_max; }
+
+  // Whether `other` is this tree, node for node (bounds, r_max, children,
+  // leaves) and point for point (position and radius bit for bit, number):
+  // what the two builds are held to.
+  bool same_tree_as(const HitPointKdTree& other) const;
 
   size_t size() const { return points_.size(); }
   bool empty() const { return points_.empty(); }
@@ -160,10 +167,15 @@ class HitPointKdTree {
   bool traverse(const Vec3& q, const Reach& reach, Visit&& visit) const;
 
   // The build in three steps: checks n and empties the tree; checks and
-  // appends one point; builds.
+  // appends one point to input_; builds (plainly, or fast).
   void start_build(size_t n);
   void add_point(uint32_t j, const Vec3& p, Real r);
   void finish_build();
+
+  // The plain build (hit_point_kdtree_plain.cpp): the subtree over the hit
+  // points numbered in [first, last), its node index returned.
+  void build_by_median_splits();
+  uint32_t median_split_node(uint32_t* first, uint32_t* last);
 
   // Fills by_axis_[axis] with the hit point numbers in the median order on
   // that axis.

@@ -1,20 +1,18 @@
-// The paper's M(p) as a query (Section 3.3): the largest value m_j of the
-// hit points j within a fixed radius r of a point q that face a direction w,
-// over one pass's hit points. The same answer as visiting every hit point
-// within r (HitPointKdTree::for_each_within) and keeping the largest, bit
-// for bit, in far fewer visits: the chain asks it of every candidate path's
-// every deposit (issue 13: it was 16 % of a chain step).
+// The paper's M(p) from a hash grid: the same answers as
+// max_importance_plain.h's walk of the kd-tree, bit for bit, in far fewer
+// visits (why: notes/speed.md, "M(p) grid"). The question (Section 3.3):
+// the largest value m_j of the hit points j within a fixed radius r of a
+// point q that face a direction w, over one pass's hit points; the chain
+// asks it of every candidate path's every deposit.
 //
 // The same cells answer Eq. (3)'s gather for the chain's recorded states:
 // every hit point j with q within its own gather radius R_j <= r and
 // facing w, the kd-tree's for_each_containing with the deposit rule's
 // facing test (photon_gather.h), the same set of points in another order.
 // A recorded state is visible, so each of its deposits lands among hit
-// points, where the kd-tree's walk from the root cost about 480 cycles a
-// deposit (the Door's recording fell from 8.0 to 4.7 M cycles a chain
-// pass with the grid: notes/design.md). A point within R_j
-// is within r (in_ball is monotone in the radius), so it lies in the 8
-// cells below; a bucket reached from two corners is scanned once.
+// points, where the kd-tree's walk from the root is longest. A point
+// within R_j is within r (in_ball is monotone in the radius), so it lies
+// in the 8 cells below; a bucket reached from two corners is scanned once.
 //
 // A hash grid of cells of side h >= 2 r: the points within r of q lie in
 // the 2 x 2 x 2 cells made of q's cell and, per axis, its neighbour on the

@@ -30,6 +30,7 @@
 #include "math/rng.h"
 #include "metropolis/mutation.h"
 #include "paper/metropolis_equations.h"
+#include "util/tier.h"
 
 namespace ps {
 
@@ -37,15 +38,17 @@ class CandidateNumbers {
  public:
   // u[0 .. made - 1] are there already (made <= n).
   static CandidateNumbers made(Real* u, size_t made, size_t n) {
-    return CandidateNumbers(nullptr, 0, nullptr, 0, u, n, std::min(made, n));
+    return CandidateNumbers(nullptr, 0, nullptr, 0, u, n, std::min(made, n), Tier::fast);
   }
   // Independent uniform numbers, u[j] = rng.uniform() (the companion chain's y).
   static CandidateNumbers fresh(Rng& rng, Real* u, size_t n) {
-    return CandidateNumbers(&rng, 0.0f, nullptr, 0, u, n, 0);
+    return CandidateNumbers(&rng, 0.0f, nullptr, 0, u, n, 0, Tier::fast);
   }
-  // The state's numbers `from`, of which it read the first from_used, moved with size d.
-  static CandidateNumbers mutation(Rng& rng, double d, const Real* from, size_t from_used, Real* u, size_t n) {
-    return CandidateNumbers(&rng, mutation_exponent_in_float(d), from, std::min(from_used, n), u, n, 0);
+  // The state's numbers `from`, of which it read the first from_used, moved
+  // with size d (by the tier's twin of the move: the same numbers).
+  static CandidateNumbers mutation(Rng& rng, double d, const Real* from, size_t from_used, Real* u, size_t n,
+                                   Tier tier = Tier::fast) {
+    return CandidateNumbers(&rng, mutation_exponent_in_float(d), from, std::min(from_used, n), u, n, 0, tier);
   }
 
   // u[first .. first + count - 1]; first + count <= n (std::invalid_argument).
@@ -63,15 +66,19 @@ class CandidateNumbers {
   size_t read() const { return read_; }
 
  private:
-  CandidateNumbers(Rng* rng, float exponent, const Real* from, size_t from_used, Real* u, size_t n, size_t made)
-      : rng_(rng), exponent_(exponent), from_(from), from_used_(from_used), u_(u), n_(n), made_(made) {}
+  CandidateNumbers(Rng* rng, float exponent, const Real* from, size_t from_used, Real* u, size_t n, size_t made,
+                   Tier tier)
+      : rng_(rng), exponent_(exponent), from_(from), from_used_(from_used), u_(u), n_(n), made_(made), tier_(tier) {}
 
   // u[made_ .. end - 1] in index order: the state's moved below its prefix, then fresh.
   void make_until(size_t end) {
     if (!rng_) throw std::logic_error("candidate numbers: reading past the numbers made");
     const size_t moved_end = std::min(from_used_, end);  // a fresh candidate has none (from_used_ = 0)
     if (made_ < moved_end) {
-      move_state_numbers(*rng_, exponent_, from_ + made_, u_ + made_, moved_end - made_);
+      if (tier_ == Tier::plain)
+        move_state_numbers_plain(*rng_, exponent_, from_ + made_, u_ + made_, moved_end - made_);
+      else
+        move_state_numbers(*rng_, exponent_, from_ + made_, u_ + made_, moved_end - made_);
       made_ = moved_end;
     }
     for (; made_ < end; ++made_) u_[made_] = rng_->uniform();
@@ -83,6 +90,7 @@ class CandidateNumbers {
   size_t from_used_;   // the state's prefix; 0 for a fresh candidate
   Real* u_;
   size_t n_, made_, read_ = 0;
+  Tier tier_;
 };
 
 }  // namespace ps

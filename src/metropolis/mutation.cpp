@@ -53,11 +53,19 @@ void require_unit_coordinates(const Real* u, size_t n) {
 
 }  // namespace
 
+void move_state_numbers_plain(Rng& rng, float exponent, const Real* u, Real* u_out, size_t n) {
+  for (size_t j = 0; j < n; ++j) {
+    const MutationDraw draw = mutation_draw(rng.next_u32());
+    const double offset = mutation_offset_in_float(draw.xi, exponent);  // in [0, 1)
+    const double v = draw.positive ? double(u[j]) + offset : double(u[j]) - offset;
+    u_out[j] = wrapped(v);
+  }
+}
+
 void move_state_numbers(Rng& rng, float exponent, const Real* u, Real* u_out, size_t n) {
   // A group at a time: the draws (a serial chain through the generator),
   // then the offsets (independent powf calls, which overlap), then the
-  // moves: 1.1 points fewer of a Door run's time samples than one number
-  // at a time, for 13 % more instructions in this loop (notes/metropolis.md).
+  // moves (notes/speed.md, "Mutation").
   constexpr size_t kGroup = 8;
   for (size_t first = 0; first < n; first += kGroup) {
     const size_t m = std::min(kGroup, n - first);
@@ -68,7 +76,8 @@ void move_state_numbers(Rng& rng, float exponent, const Real* u, Real* u_out, si
       offset[j] = mutation_offset_in_float(mutation_draw(b[j]).xi, exponent);  // in [0, 1)
     for (size_t j = 0; j < m; ++j) {
       // +/- the offset by its sign bit, not a branch (as in wrapped()):
-      // exact, and u + (-offset) is u - offset.
+      // exact, and u + (-offset) is u - offset, so the same values as
+      // move_state_numbers_plain.
       const uint32_t sign = mutation_draw(b[j]).positive ? 0u : 0x80000000u;
       const float signed_offset = bits_to_real(real_to_bits(offset[j]) ^ sign);
       u_out[first + j] = wrapped(double(u[first + j]) + double(signed_offset));

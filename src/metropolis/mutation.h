@@ -10,7 +10,7 @@
 // (its top 24 bits, rng.uniform()'s float of them), and the offset is
 // computed in float (paper/metropolis_equations.h,
 // mutation_offset_in_float): the law of xi^(1/d + 1) to float precision,
-// a third of the draws and half the time of xi in double and pow (issue 13).
+// from a third of the draws of xi in double.
 // Real is float: the sum is formed in double and rounded once. A value that
 // rounds to 1.0 is the point 1 = 0 of the torus and is stored as 0, so a
 // coordinate is always in [0, 1) and never NaN (for u in [0,1) and valid d).
@@ -53,7 +53,10 @@ void mutate_primary_sample(Rng& rng, double d, const Real* u, Real* u_out, size_
 // The same moves with the exponent given and u unchecked: the chain's
 // proposal (candidate_numbers.h) moves its state's numbers, which were all
 // made in [0, 1) (rng.uniform() or a move, whose wrap stores [0, 1)), a
-// block at a time; a check per number was a tenth of a move.
+// block at a time. The plain tier's: one coordinate at a time, its draw,
+// offset and move; the fast tier's: the same draws in the same order and
+// the same values, a group of coordinates at a time.
+void move_state_numbers_plain(Rng& rng, float exponent, const Real* u, Real* u_out, size_t n);
 void move_state_numbers(Rng& rng, float exponent, const Real* u, Real* u_out, size_t n);
 
 // The chain's mutation when F reads only a prefix of u (metropolis/

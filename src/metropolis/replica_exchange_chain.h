@@ -116,10 +116,11 @@ template <class Path>
 class ReplicaExchangeChain {
  public:
   // dimension = D >= 1 (std::invalid_argument); initial_d as in
-  // MutationAdaptation (InputError outside [1e-4, 1e3]).
+  // MutationAdaptation (InputError outside [1e-4, 1e3]); the tier picks the
+  // twin of the mutation's move (candidate_numbers.h: the same numbers).
   ReplicaExchangeChain(size_t dimension, ExchangeRule rule,
-                       double initial_d = kInitialMutationSize)
-      : dimension_(dimension), rule_(rule), adaptation_(initial_d) {
+                       double initial_d = kInitialMutationSize, Tier tier = Tier::fast)
+      : dimension_(dimension), rule_(rule), tier_(tier), adaptation_(initial_d) {
     if (dimension == 0)
       throw std::invalid_argument("replica exchange chain: dimension must be >= 1");
     current_.u.assign(dimension, Real(0));
@@ -203,7 +204,7 @@ class ReplicaExchangeChain {
     // target they are independent of everything (notes/metropolis.md).
     evaluate(eval, proposal_,
              CandidateNumbers::mutation(rng, adaptation_.d(), current_.u.data(), current_.used,
-                                        proposal_.u.data(), dimension_));
+                                        proposal_.u.data(), dimension_, tier_));
     bool accepted =
         rng.uniform_double() < acceptance_probability(current_.F, proposal_.F);  // Eq. (12)
     if (accepted) {
@@ -281,6 +282,7 @@ class ReplicaExchangeChain {
 
   size_t dimension_;
   ExchangeRule rule_;
+  Tier tier_;
   MutationAdaptation adaptation_;
   bool initialized_ = false;
   ChainCounters counters_;

@@ -5,6 +5,7 @@
 #include "scene/camera.h"
 #include "scene/emitters.h"
 #include "scene/scene.h"
+#include "util/tier.h"
 
 namespace ps {
 
@@ -19,6 +20,10 @@ struct RenderContext {
   // photons as eye paths do, without Veach's adjoint correction
   // (sppm/photon_path.h), to show that the comparison with pt then fails.
   bool photon_adjoint_correction = true;
+
+  // The run's tier (util/tier.h: plain or fast twins, the same answers),
+  // the one its BVH was built for, so that a run has one.
+  Tier tier() const { return bvh.tier(); }
 };
 
 // The random-number stream of one pixel: independent of the order pixels

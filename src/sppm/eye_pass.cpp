@@ -16,7 +16,7 @@ namespace {
 // (a ray trapped inside glass would otherwise bounce to max_depth).
 constexpr int kEyeRouletteStart = 3;
 
-// Camera rays made ahead of tracing, per batch (see trace_eye_pass).
+// Camera rays made ahead of tracing, per batch (trace_pixels_in_batches).
 constexpr int kRayBatch = 64;
 
 // Follows pixel `pixel`'s camera ray (rng already past the pixel's jitter)
@@ -73,10 +73,53 @@ EyePass trace_eye_pass(const RenderContext& ctx, uint64_t seed, int64_t iteratio
   return pass;
 }
 
+namespace {
+
+// Pixel (x, y)'s camera ray: its own stream, jittered within the pixel.
+Ray jittered_camera_ray(const CameraRaster& raster, uint64_t iteration_seed, int x, int y, int width, Rng* rng) {
+  *rng = Rng(iteration_seed, pixel_stream(x, y, width));
+  Real jx = rng->uniform(), jy = rng->uniform();
+  return camera_ray(raster, Real(x) + jx, Real(y) + jy);
+}
+
+// The plain tier's eye pass: one pixel at a time, in pixel order.
+void trace_pixels_one_at_a_time(const RenderContext& ctx, uint64_t iteration_seed, const CameraRaster& raster,
+                                int max_depth, EyePass* pass) {
+  for (int y = 0; y < ctx.height; ++y) {
+    for (int x = 0; x < ctx.width; ++x) {
+      Rng rng;
+      Ray ray = jittered_camera_ray(raster, iteration_seed, x, y, ctx.width, &rng);
+      trace_eye_path(ctx, pixel_stream(x, y, ctx.width), max_depth, &rng, &ray, pass);
+    }
+  }
+}
+
+// The fast tier's: the same pixels in the same order, each with the same
+// stream, but per batch of pixels along a row every camera ray is made
+// before any is traced, so that a ray's divides and square root overlap
+// the other rays' instead of waiting behind the previous pixel's BVH walk
+// (notes/speed.md, "Eye pass").
+void trace_pixels_in_batches(const RenderContext& ctx, uint64_t iteration_seed, const CameraRaster& raster,
+                             int max_depth, EyePass* pass) {
+  Rng rngs[kRayBatch];
+  Ray rays[kRayBatch];
+  for (int y = 0; y < ctx.height; ++y) {
+    for (int x0 = 0; x0 < ctx.width; x0 += kRayBatch) {
+      const int count = std::min(kRayBatch, ctx.width - x0);
+      for (int i = 0; i < count; ++i)
+        rays[i] = jittered_camera_ray(raster, iteration_seed, x0 + i, y, ctx.width, &rngs[i]);
+      for (int i = 0; i < count; ++i)
+        trace_eye_path(ctx, pixel_stream(x0 + i, y, ctx.width), max_depth, &rngs[i], &rays[i], pass);
+    }
+  }
+}
+
+}  // namespace
+
 void trace_eye_pass(const RenderContext& ctx, uint64_t seed, int64_t iteration, int max_depth, EyePass* out) {
   EyePass& pass = *out;
   const size_t pixels = size_t(ctx.width) * size_t(ctx.height);
-  // Every pixel sets its own entries below: no separate filling pass.
+  // Every pixel sets its own entries: no separate filling pass.
   pass.hit_point_of_pixel.resize(pixels);
   pass.emission.resize(pixels);
   pass.hit_points.clear();
@@ -84,24 +127,10 @@ void trace_eye_pass(const RenderContext& ctx, uint64_t seed, int64_t iteration, 
   pass.rays = 0;
   const uint64_t iteration_seed = mix_seed(seed, uint64_t(iteration));
   const CameraRaster raster = camera_raster(ctx.camera, ctx.width, ctx.height);
-  // Per batch of pixels along a row, every camera ray is made before any
-  // is traced: a ray's divides and square root then overlap the other
-  // rays' instead of each waiting behind the previous pixel's BVH walk
-  // (the same expressions and streams, so the same bits).
-  Rng rngs[kRayBatch];
-  Ray rays[kRayBatch];
-  for (int y = 0; y < ctx.height; ++y) {
-    for (int x0 = 0; x0 < ctx.width; x0 += kRayBatch) {
-      const int count = std::min(kRayBatch, ctx.width - x0);
-      for (int i = 0; i < count; ++i) {
-        rngs[i] = Rng(iteration_seed, pixel_stream(x0 + i, y, ctx.width));
-        Real jx = rngs[i].uniform(), jy = rngs[i].uniform();
-        rays[i] = camera_ray(raster, Real(x0 + i) + jx, Real(y) + jy);
-      }
-      for (int i = 0; i < count; ++i)
-        trace_eye_path(ctx, pixel_stream(x0 + i, y, ctx.width), max_depth, &rngs[i], &rays[i], &pass);
-    }
-  }
+  if (ctx.tier() == Tier::plain)
+    trace_pixels_one_at_a_time(ctx, iteration_seed, raster, max_depth, &pass);
+  else
+    trace_pixels_in_batches(ctx, iteration_seed, raster, max_depth, &pass);
 }
 
 void count_eye_pass(const EyePass& pass, EyePassCounters* counters) {

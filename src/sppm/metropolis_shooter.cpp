@@ -38,7 +38,8 @@ struct MetropolisShooter::PassView {
   const std::vector<HitPoint>& hit_points;
   const HitPointKdTree& tree;
   Real r_vis;
-  const MaxImportanceGrid& grid;  // ours: the hit points with their m, for M(p)
+  const std::vector<double>& m_of_pixel;  // ours: Eq. (10)'s m
+  const MaxImportanceGrid* grid;          // ours, fast tier: the hit points with their m (else null)
 };
 
 MetropolisShooter::MetropolisShooter(const RenderContext& ctx, PhotonShooting method, const MetropolisSettings& settings,
@@ -48,16 +49,19 @@ MetropolisShooter::MetropolisShooter(const RenderContext& ctx, PhotonShooting me
       settings_(settings),
       max_depth_(max_depth),
       rng_(mix_seed(seed, kChainStreamTag)),
-      chain_(size_t(photon_path_dimension(max_depth)), settings.exchange),
+      chain_(size_t(photon_path_dimension(max_depth)), settings.exchange, kInitialMutationSize, ctx.tier()),
       normalization_(make_normalization(settings)) {
   if (method == PhotonShooting::ups) throw std::invalid_argument("MetropolisShooter: UPS has no chain");
 }
 
 // F of a candidate whose path is traced: RAPT V(p), or the paper's M(p) U(p).
 void MetropolisShooter::evaluate(ChainPath& p, const PassView& view) const {
-  p.F = method_ == PhotonShooting::rapt
-            ? (visible_under_gather_radii(p.path, view.hit_points, view.tree) ? 1.0 : 0.0)
-            : scalar_importance_of_path(p.path, view.grid);
+  if (method_ == PhotonShooting::rapt)
+    p.F = visible_under_gather_radii(p.path, view.hit_points, view.tree) ? 1.0 : 0.0;
+  else if (view.grid)
+    p.F = scalar_importance_of_path(p.path, *view.grid);
+  else
+    p.F = scalar_importance_of_path(p.path, view.hit_points, view.m_of_pixel, view.tree, view.r_vis);
 }
 
 // The traced candidates visible under r_vis (Table 1's second definition).
@@ -87,8 +91,11 @@ ChainPassRecord MetropolisShooter::run_pass(int64_t iteration, int64_t steps, co
 
   record_ = ChainPassRecord{};
   record_.iteration = iteration;
-  if (method_ == PhotonShooting::ours) grid_.build(hit_points, m_of_pixel_, r_vis, gather_radii);
-  PassView view{hit_points, tree, r_vis, grid_};
+  // Ours' fast tier answers M(p) and records its states from a grid over
+  // this pass's hit points; the plain tier asks the tree (the same answers).
+  const bool use_grid = method_ == PhotonShooting::ours && ctx_.tier() == Tier::fast;
+  if (use_grid) grid_.build(hit_points, m_of_pixel_, r_vis, gather_radii);
+  PassView view{hit_points, tree, r_vis, m_of_pixel_, use_grid ? &grid_ : nullptr};
   auto trace_and_evaluate = [&](ChainPath& p, CandidateNumbers& numbers) {
     ChainNumbers source(numbers);  // the trace makes only the numbers it reads
     trace_photon_path(ctx_, source, max_depth_, &p.path);
@@ -129,9 +136,9 @@ ChainPassRecord MetropolisShooter::run_pass(int64_t iteration, int64_t steps, co
     if (!state_recorded) {
       double inv_F = chain_path_weight(x.F, method_ == PhotonShooting::rapt);  // Eq. (5)
       state_contributions_.clear();
-      // Ours gathers through the grid it already holds (the same sums as the
-      // tree's, bit for bit: photon_gather.h); RAPT builds none.
-      if (method_ == PhotonShooting::ours)
+      // With a grid, through the grid (the same sums as the tree's, bit for
+      // bit: photon_gather.h).
+      if (use_grid)
         record_photon_path(x.path, inv_F, hit_points, grid_, ctx_.scene, sums, &state_contributions_);
       else
         record_photon_path(x.path, inv_F, hit_points, tree, ctx_.scene, sums, &state_contributions_);

@@ -22,6 +22,13 @@ bool visible_under_radius(const PhotonPath& path, const std::vector<HitPoint>& h
   return false;
 }
 
+double scalar_importance_of_path(const PhotonPath& path, const std::vector<HitPoint>& hit_points,
+                                 const std::vector<double>& m_of_pixel, const HitPointKdTree& tree, Real r_vis) {
+  double M = 0;
+  for (const PhotonDeposit& d : path.deposits) M = max_importance_within(tree, hit_points, m_of_pixel, d.p, d.wi, r_vis, M);
+  return M;
+}
+
 double scalar_importance_of_path(const PhotonPath& path, const MaxImportanceGrid& grid) {
   double M = 0;
   for (const PhotonDeposit& d : path.deposits) M = grid.max_facing_within(d.p, d.wi, M);

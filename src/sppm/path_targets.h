@@ -9,6 +9,7 @@
 #include "hitpoints/hit_point.h"
 #include "hitpoints/hit_point_kdtree.h"
 #include "hitpoints/max_importance_grid.h"
+#include "hitpoints/max_importance_plain.h"
 #include "sppm/photon_path.h"
 
 namespace ps {
@@ -25,10 +26,13 @@ bool visible_under_radius(const PhotonPath& path, const std::vector<HitPoint>& h
 
 // The paper's M(p) U(p) (Section 3.3): the largest scalar importance
 // m_of_pixel(pixel) over every hit point facing a photon of the path within
-// r_vis of it, over all bounces; 0 when there is none (U(p) = 0). The grid
-// holds the pass's hit points with their m and r_vis
-// (hitpoints/max_importance_grid.h: the same value as visiting every hit
-// point within r_vis, bit for bit).
+// r_vis of it, over all bounces; 0 when there is none (U(p) = 0): every
+// hit point within r_vis visited through the tree
+// (hitpoints/max_importance_plain.h). m_of_pixel is Eq. (10)'s m.
+double scalar_importance_of_path(const PhotonPath& path, const std::vector<HitPoint>& hit_points,
+                                 const std::vector<double>& m_of_pixel, const HitPointKdTree& tree, Real r_vis);
+// The same value, bit for bit, from the grid that holds the pass's hit
+// points with their m and r_vis (hitpoints/max_importance_grid.h).
 double scalar_importance_of_path(const PhotonPath& path, const MaxImportanceGrid& grid);
 
 }  // namespace ps

@@ -102,9 +102,8 @@ void SppmRenderer::fix_initial_radius() {
 void SppmRenderer::build_tree(bool radii_by_hit_point) {
   const std::vector<HitPoint>& hit_points = eye_.hit_points;
   auto radius = [&](size_t j) { return Real(pixels_[size_t(hit_points[j].pixel)].R); };
-  tree_.build(hit_points.size(), [&](size_t j) { return hit_points[j].p; }, radius);
-  // Kept apart from the tree's build: filling them there cost UPS's every
-  // iteration 7 % of its tree time (Door 160x120), for a list it never reads.
+  tree_.build(hit_points.size(), [&](size_t j) { return hit_points[j].p; }, radius, ctx_.tier());
+  // Kept apart from the tree's build: UPS never reads them.
   gather_radii_.clear();
   if (radii_by_hit_point)
     for (size_t j = 0; j < hit_points.size(); ++j) gather_radii_.push_back(radius(j));

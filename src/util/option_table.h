@@ -169,6 +169,11 @@ inline constexpr Option exposure = real_option("--exposure", "STOPS", 0, -64, 64
 inline constexpr Option stats = text_option("--stats", "FILE.json", "", kEveryMethod, "render trace-rays",
                                             "write counters and timings as JSON (render: and every option the method reads)");
 inline constexpr Option quiet = flag_option("--quiet", kTracingMethods, "no progress line on stderr");
+inline constexpr Option plain = with_commands(
+    flag_option("--plain", kEveryMethod,
+                "run on the plain tier (the code to read first: notes/reading.md): the same output bit for bit, "
+                "slower"),
+    "render trace-rays trace-photons");
 inline constexpr Option diff = text_option("--diff", "FILE.exr", "", kEveryMethod, "compare",
                                            "also write |B - A| per channel as an EXR (and PNG preview)");
 inline constexpr Option write_u = with_commands(
@@ -183,7 +188,7 @@ inline constexpr Option pass = with_commands(
 
 }  // namespace option
 
-inline constexpr std::array<const Option*, 34> kOptionTable = {
+inline constexpr std::array<const Option*, 35> kOptionTable = {
     &option::method,        &option::spp,           &option::iterations,        &option::seconds,
     &option::photons,       &option::alpha,         &option::radius,            &option::radius_rule,
     &option::reference,     &option::dump,          &option::dump_every,        &option::exchange,
@@ -192,7 +197,7 @@ inline constexpr std::array<const Option*, 34> kOptionTable = {
     &option::k,             &option::rho_mid,       &option::median_window,     &option::width,
     &option::height,        &option::seed,          &option::max_depth,         &option::camera,
     &option::out,           &option::exposure,      &option::stats,             &option::quiet,
-    &option::diff,          &option::write_u,       &option::pass};
+    &option::plain,         &option::diff,          &option::write_u,       &option::pass};
 
 // A variant choice: an option's value, for the methods in `methods`.
 struct VariantChoice {

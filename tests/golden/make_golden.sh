@@ -12,8 +12,10 @@
 #   bash tests/golden/make_golden.sh BUILD_DIR [OUT_DIR] > golden.txt
 # With OUT_DIR the runs' files stay there (OUT_DIR/NAME/...), else in a
 # temporary directory removed at the end. make golden rewrites
-# tests/golden/golden.expected with this output; the ctest GoldenRuns
-# (tests/golden/check_golden.sh) compares with it.
+# tests/golden/golden.expected with this output; the ctests GoldenRuns and
+# GoldenRunsPlain (tests/golden/check_golden.sh) compare with it.
+# With GOLDEN_TIER=plain every run also takes --plain (the plain tier,
+# notes/reading.md), whose stage outputs must be the same, bit for bit.
 set -euo pipefail
 build=${1:?usage: make_golden.sh BUILD_DIR [OUT_DIR]}
 cd "$(dirname "$0")/../.."
@@ -38,6 +40,7 @@ while read -r name scene args; do
   # shellcheck disable=SC2206  # the arguments are space-separated words
   argv=($args)
   dump=()
+  [ "${GOLDEN_TIER:-fast}" = plain ] && argv+=(--plain)
   case " $args " in *" --method ups "* | *" --method rapt "* | *" --method ours "*)
     dump=(--dump "$work/$name/dump" --dump-every 1) ;;
   esac
