@@ -161,12 +161,6 @@ Bvh::Bvh(const std::vector<Triangle>& triangles, const std::vector<uint8_t>& deg
 
 namespace {
 
-// Lanes of the block starting at `base` that belong to a leaf [first, first + count).
-inline int leaf_lanes(uint32_t base, uint32_t first, uint32_t count) {
-  uint32_t left = first + count - base;
-  return left >= 4 ? 0xF : (1 << left) - 1;
-}
-
 static_assert(sizeof(TriangleBlock4) == 4 * sizeof(Triangle), "a block takes the room of its 4 triangles");
 
 // Where the leaves' data starts (blocks of 4 if the tree has them).

@@ -143,4 +143,12 @@ inline int intersect_triangles4_along(const WatertightRay4& r, Real tmin, Real t
   return lanes;
 }
 
+// The lanes of the block starting at triangle `base` that belong to the
+// leaf [first, first + count), as a mask for intersect_triangles4_along
+// (bit i: lane i); the leaf's last block may be partly padding.
+inline int leaf_lanes(uint32_t base, uint32_t first, uint32_t count) {
+  uint32_t left = first + count - base;
+  return left >= 4 ? 0xF : (1 << left) - 1;
+}
+
 }  // namespace ps

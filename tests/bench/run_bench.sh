@@ -14,7 +14,9 @@
 #   4. UPS's per-iteration overhead outside the photon pass (eye pass, kd-tree,
 #      statistics), Door 160x120, 12.5K photons, 40 iterations, median of 5 runs.
 #   5. the path tracer (bench_pt): samples (camera paths) per CPU second at
-#      128x72, 32 paths per pixel, median of 5 renders, per scene.
+#      128x72, 32 paths per pixel, median of 5 renders, per scene;
+#   6. what the plain tier (--plain) costs: its render time over the default's,
+#      per scene and method, median of 3 interleaved rounds.
 set -euo pipefail
 build=${1:-build}
 cd "$(dirname "$0")/../.."
@@ -60,4 +62,29 @@ echo "  median total_s: $(printf '%s\n' "${overheads[@]}" | sort -g | sed -n 3p)
 echo "== the path tracer: samples per CPU second at 128x72 (bench_pt, median of 5; issue 13 part 4)"
 for scene in door darkroom cornell; do
   "$build/bench_pt" "scenes/$scene.gltf" 128 72 32 5
+done
+echo "== the plain tier's cost: render_seconds with --plain over the default's (median of 3 interleaved rounds)"
+echo "   (the same pixels bit for bit: notes/reading.md; pt 128x72 x 16 paths, SPPM 160x120, 8 iterations)"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+render_seconds() { sed -n 's/.*"render_seconds": \([0-9.e+-]*\).*/\1/p' "$1"; }
+for scene in door darkroom cornell; do
+  for method in pt ups rapt ours; do
+    case $method in
+      pt) args=(--spp 16 --width 128 --height 72) ;;
+      *) args=(--iterations 8 --width 160 --height 120 --photons 12500) ;;
+    esac
+    ratios=()
+    for round in 1 2 3; do
+      for tier in fast plain; do
+        flag=()
+        [ "$tier" = plain ] && flag=(--plain)
+        "$build/photonshoot" render "scenes/$scene.gltf" --method "$method" "${args[@]}" --seed "$round" --quiet \
+          "${flag[@]}" --out "$work/$tier.exr" --stats "$work/$tier.json" > /dev/null
+      done
+      ratios+=("$(awk -v p="$(render_seconds "$work/plain.json")" -v f="$(render_seconds "$work/fast.json")" \
+        'BEGIN { printf "%.3f", (f > 0 ? p / f : 0) }')")
+    done
+    echo "  $scene $method: plain/fast $(printf '%s\n' "${ratios[@]}" | sort -g | sed -n 2p) (rounds: ${ratios[*]})"
+  done
 done
