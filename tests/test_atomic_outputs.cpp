@@ -12,15 +12,22 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 
 #include "cli_runner.h"
+#include "cornell_fixture.h"
+#include "cli_stderr.h"
+#include "image/convergence_csv.h"
 #include "image/exr_io.h"
 #include "image/png_preview.h"
+#include "sppm/progressive_run.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/fatal_signals.h"
+#include "util/late_failures.h"
 
 namespace ps {
 namespace {
@@ -106,6 +113,46 @@ TEST(AtomicFile, AnUnfinishedFileIsRemovedAndTheTargetUntouched) {
   EXPECT_THROW(AtomicFile(dir + "/a.txt/below"), RunError);  // the parent is a regular file
 }
 
+// Defect 11 of issue 26: a signal that ends the process removes the
+// temporaries first (util/fatal_signals.h), and the process still ends by
+// that signal. In a child: a temporary is made, then the signal raised.
+// A signal whose disposition was not the default (a sanitizer's SIGSEGV)
+// keeps that disposition, and is skipped here.
+TEST(AtomicFile, EverySignalThatEndsTheProcessRemovesTheTemporaryFirst) {
+  const std::string dir = scratch_dir("atomic-signals");
+  std::vector<int> signals = {SIGHUP,  SIGINT,    SIGQUIT, SIGUSR1, SIGUSR2, SIGPIPE,  SIGALRM,  SIGTERM,  SIGXCPU,
+                              SIGXFSZ, SIGVTALRM, SIGPROF, SIGPOLL, SIGPWR,  SIGRTMIN, SIGRTMAX, SIGABRT,  SIGSEGV,
+                              SIGBUS,  SIGFPE,    SIGILL,  SIGTRAP, SIGSYS,  SIGSTKFLT};
+  constexpr int kSkipped = 77;
+  int skipped = 0;
+  for (int signal : signals) {
+    SCOPED_TRACE(strsignal(signal));
+    const pid_t pid = fork();
+    if (pid == 0) {
+      struct sigaction before {};
+      sigaction(signal, nullptr, &before);
+      if (before.sa_handler != SIG_DFL) _exit(kSkipped);
+      const rlimit no_core{0, 0};  // SIGQUIT, SIGSEGV, ... would dump one
+      setrlimit(RLIMIT_CORE, &no_core);
+      remove_temporaries_on_fatal_signals();
+      AtomicFile file(dir + "/a.txt");
+      file.write("half of a file");
+      file.flush();
+      raise(signal);
+      _exit(0);
+    }
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (WIFEXITED(status) && WEXITSTATUS(status) == kSkipped) {
+      ++skipped;
+      continue;
+    }
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal) << status;
+    EXPECT_EQ(files_besides(dir, {}), std::vector<std::string>());
+  }
+  EXPECT_LE(skipped, 6);  // the synchronous ones, at most
+}
+
 // A 1x1 EXR is smaller than stdio's buffer: its write error shows only at
 // the flush, which must be checked.
 TEST(AtomicOutputs, ATinyExrThatCannotBeWrittenFailsAndKeepsThePreviousFile) {
@@ -182,6 +229,124 @@ TEST(AtomicOutputs, HitsStatsAndDiffThatCannotBeWrittenExitOneAndKeepThePrevious
                                   "d.exr"}).empty());
 }
 
+// Defect 2 of issue 26: an EXR larger than stdio's 4 KB buffer fails
+// inside writePixels; OpenEXR's destructor then asked the failed stream
+// for its position outside any try, and that throw aborted the program
+// ("terminate called after throwing ps::RunError", exit 134).
+TEST(AtomicOutputs, AnExrLargerThanTheStdioBufferThatCannotBeWrittenFailsCleanly) {
+  const std::string dir = scratch_dir("atomic-exr-large");
+  const std::string target = dir + "/a.exr";
+  write_bytes(target, "previous exr");
+  EXPECT_EQ(under_file_size_limit(2000, target, [&] { write_exr(target, gradient(64, 64)); }), 0);
+  EXPECT_EQ(read_file_bytes(target), "previous exr");
+  EXPECT_TRUE(files_besides(dir, {"a.exr"}).empty());
+
+  const std::string scene = source_path("scenes/cornell.gltf");
+  const std::string eyelight = "render " + scene + " --method eyelight --width 64 --height 64 --out ";
+  ASSERT_EQ(run_cli(eyelight + dir + "/b.exr").status, 0);
+  ASSERT_EQ(run_cli("render " + scene + " --method pt --spp 1 --width 64 --height 64 --quiet --out " + dir + "/c.exr").status,
+            0);
+  for (const std::string& args : {eyelight + dir + "/a.exr", "compare " + dir + "/b.exr " + dir + "/c.exr --diff " + target}) {
+    const testing::StderrRun r = testing::run_for_stderr(args, "ulimit -f 4; ");  // compare's metrics go to stdout
+    EXPECT_EQ(r.status, 1) << args << "\n" << r.err;
+    EXPECT_EQ(testing::line_count(r.err), 1) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(target + ": cannot write EXR: File too large"), std::string::npos) << args << "\n" << r.err;
+    EXPECT_EQ(read_file_bytes(target), "previous exr");
+  }
+  EXPECT_TRUE(files_besides(dir, {"a.exr", "b.exr", "b.png", "c.exr", "c.png"}).empty());
+}
+
+// Defect 9: a dump of --dump-every that failed mid-run lost the image. A
+// file-size limit of 8 KB takes the 16x16 image, its preview and the
+// statistics but not a dump's hit points (about 33 KB): the run goes on to
+// its last iteration, writes its outputs, and exits 1 naming --dump.
+TEST(AtomicOutputs, ADumpThatFailsMidRunCostsNeitherTheRunNorItsImage) {
+  const std::string dir = scratch_dir("atomic-dump-every");
+  const std::string scene = source_path("scenes/cornell.gltf");
+  CliResult r = testing::run_cli_in_shell(
+      "ulimit -f 16;", "render " + scene + " --method ups --iterations 3 --photons 300 --width 16 --height 16 --quiet --out " +
+                           dir + "/o.exr --stats " + dir + "/s.json --dump " + dir + "/dump --dump-every 1");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_EQ(count_lines(r.output), 1) << r.output;
+  EXPECT_EQ(r.output.rfind("photonshoot render: --dump " + dir + "/dump/iter-0001: ", 0), 0u) << r.output;
+  EXPECT_NE(r.output.find("hit_points.csv: cannot write: File too large"), std::string::npos) << r.output;
+  const Image image = read_exr(dir + "/o.exr");
+  std::string iterations;
+  for (const auto& [key, value] : image.metadata)
+    if (key == "iterations_run") iterations = value;
+  EXPECT_EQ(iterations, "3");
+  EXPECT_TRUE(std::filesystem::exists(dir + "/o.png"));
+  EXPECT_NE(read_file_bytes(dir + "/s.json").find("\"iterations\": 3"), std::string::npos);
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+}
+
+// Defect 7 (and 9, at the library): a checkpoint, a --dump-every dump or
+// the convergence CSV that cannot be written mid-run used to end the run;
+// each goes into the late failures and the run goes on to its last
+// iteration. The places are taken by directories, which the command's
+// checks would refuse before the work: here they stand for what goes wrong
+// during it.
+TEST(ProgressiveRun, ACheckpointADumpOrTheCsvThatFailsMidRunCostsNothingElse) {
+  const std::string dir = scratch_dir("progressive-late");
+  std::filesystem::create_directories(dir + "/o.iter0002.exr");
+  std::filesystem::create_directories(dir + "/dump/iter-0002/hit_points.csv");
+  std::filesystem::create_directories(dir + "/o.convergence.csv");
+  SppmSettings sppm;
+  sppm.photons_per_pass = 300;
+  SppmRenderer renderer(testing::cornell().ctx, sppm);
+  const Image reference(testing::kCornellSize, testing::kCornellSize);
+  LateFailures late;
+  ConvergenceCsv csv(dir + "/o.convergence.csv", reference, late);
+  ProgressiveRunSettings run;
+  run.iterations = 4;
+  run.quiet = true;
+  run.convergence = &csv;
+  run.checkpoint_prefix = dir + "/o";
+  run.dump_every = 2;
+  run.dump_dir = dir + "/dump";
+  ASSERT_NO_THROW(run_progressive(renderer, run, late));
+  EXPECT_EQ(renderer.iterations(), 4);
+  const std::vector<std::string> expected = {
+      dir + "/o.convergence.csv: cannot write: it exists and is not a regular file",
+      dir + "/o.iter0002.exr: cannot write EXR: it exists and is not a regular file",
+      "--dump " + dir + "/dump/iter-0002: " + dir + "/dump/iter-0002/hit_points.csv: cannot write: it exists and is not a regular file"};
+  EXPECT_EQ(late.messages(), expected);
+  for (const char* written : {"/o.iter0001.exr", "/o.iter0004.exr", "/dump/iter-0004/radius.exr"})
+    EXPECT_TRUE(std::filesystem::is_regular_file(dir + written)) << written;
+  EXPECT_TRUE(std::filesystem::is_directory(dir + "/o.convergence.csv"));
+  EXPECT_THROW(late.throw_first("the image was written"), RunError);
+}
+
+// Defect 10: a legal name of 244 to 255 bytes failed after the render,
+// its temporary's name (12 bytes longer) being too long. A name the file
+// system cannot hold (a checkpoint's, 9 bytes longer than --out's) is
+// refused before the work.
+TEST(AtomicOutputs, TheLongestLegalNamesAreWrittenAndTooLongOnesRefusedBeforeTheWork) {
+  const std::string dir = scratch_dir("atomic-long-names");
+  const std::string scene = source_path("scenes/cornell.gltf");
+  const std::string out = dir + "/" + std::string(251, 'o') + ".exr", stats = dir + "/" + std::string(255, 's');
+  CliResult r = run_cli("render " + scene + kRender16 + " --out " + out + " --stats " + stats);
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(read_exr(out).width, 16);
+  EXPECT_TRUE(std::filesystem::exists(preview_path_for(out)));
+  EXPECT_NE(read_file_bytes(stats).find("\"method\": \"pt\""), std::string::npos);
+  EXPECT_EQ(files_besides(dir, {std::filesystem::path(out).filename().string(),
+                                std::filesystem::path(preview_path_for(out)).filename().string(),
+                                std::filesystem::path(stats).filename().string()})
+                .size(),
+            0u);
+
+  ASSERT_EQ(run_cli("render " + scene + kRender16 + " --out " + dir + "/ref.exr").status, 0);
+  const std::string long_out = dir + "/" + std::string(240, 'l') + ".exr";
+  r = run_cli("render " + scene + " --method ups --iterations 2 --photons 300 --width 16 --height 16 --quiet --reference " +
+              dir + "/ref.exr --out " + long_out);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_EQ(count_lines(r.output), 1) << r.output;
+  EXPECT_NE(r.output.find("File name too long"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(long_out));
+}
+
 // Refused with exit 2 before any work, by file identity (a hard link, "./",
 // "//", "dir/../dir"), not by spelling; the inputs are left as they were
 // and nothing is written.
@@ -224,18 +389,21 @@ TEST(OutputChecks, AnOutputThatIsAnInputOrAnotherOutputIsRefusedBeforeTheWork) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/o.png.png"));
 }
 
-// A dump that cannot be written: the render's EXR and PNG are written
-// first, and the message names --dump.
+// A dump that cannot be written (a file-size limit of 8 KB takes the
+// image, not the dump's 33 KB of hit points): the render's EXR and PNG are
+// written first, and the message names --dump. A place the dump cannot
+// take at all (a directory where a file goes) is refused before the work
+// (test OutputChecks.TheFilesOfDumpAreOutputs).
 TEST(OutputChecks, AFailingDumpKeepsTheImageAndNamesTheOption) {
   const std::string dir = scratch_dir("dump-fails");
   const std::string scene = source_path("scenes/cornell.gltf");
-  std::filesystem::create_directories(dir + "/dump/radius.exr");  // the dump's file cannot replace a directory
-  CliResult r = run_cli("render " + scene + " --method ups --iterations 2 --photons 500 --width 16 --height 16 --quiet --out " +
-                        dir + "/o.exr --dump " + dir + "/dump");
+  CliResult r = testing::run_cli_in_shell(
+      "ulimit -f 16;", "render " + scene + " --method ups --iterations 2 --photons 500 --width 16 --height 16 --quiet --out " +
+                           dir + "/o.exr --dump " + dir + "/dump");
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_EQ(count_lines(r.output), 1) << r.output;
   EXPECT_EQ(r.output.rfind("photonshoot render: --dump " + dir + "/dump: ", 0), 0u) << r.output;
-  EXPECT_NE(r.output.find("radius.exr"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("hit_points.csv"), std::string::npos) << r.output;
   EXPECT_EQ(read_exr(dir + "/o.exr").width, 16);
   EXPECT_TRUE(std::filesystem::exists(dir + "/o.png"));
 }

@@ -334,10 +334,11 @@ TEST(ExrIo, MissingFileIsInputError) {
 }
 
 TEST(ExrIo, UnwritablePathIsRunError) {
-  const std::string path = temp_path("no_such_directory") + "/image.exr";
+  // A missing directory is made (util/atomic_file.h); one below a device cannot be.
+  const std::string path = "/dev/null/image.exr";
   try {
     write_exr(path, Image(2, 2));
-    FAIL() << "wrote into a missing directory";
+    FAIL() << "wrote below a device";
   } catch (const RunError& e) {
     EXPECT_EQ(std::string(e.what()).rfind(path + ": cannot write EXR: ", 0), 0u) << e.what();
   }

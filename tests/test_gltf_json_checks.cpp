@@ -159,7 +159,7 @@ TEST(GltfMessages, ATinygltfMessageQuotingAHugeUriIsCut) {
   std::string message = read_error(dir, "t.gltf", text);
   expect_one_bounded_line(message, dir + "/t.gltf");
   EXPECT_NE(message.find("File not found"), std::string::npos) << message;
-  EXPECT_EQ(message.substr(message.size() - 3), "...") << message;
+  EXPECT_NE(message.find("xxx...xxx"), std::string::npos) << message;  // shortened in its middle (util/one_line.h)
 }
 
 TEST(GltfMessages, ANameHoldingNewlinesStaysOnOneLine) {

@@ -107,10 +107,11 @@ TEST(PngPreview, PreviewPathReplacesTrailingExr) {
 }
 
 TEST(PngPreview, FailuresAreRunErrorsNamingTheFile) {
-  const std::string path = temp_path("no_such_directory") + "/preview.png";
+  // A missing directory is made (util/atomic_file.h); one below a device cannot be.
+  const std::string path = "/dev/null/preview.png";
   try {
     write_png_preview(path, Image(2, 2), 0.0);
-    FAIL() << "wrote into a missing directory";
+    FAIL() << "wrote below a device";
   } catch (const RunError& e) {
     EXPECT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
   }

@@ -129,7 +129,7 @@ TEST(RaysHits, MissingFileAndUnwritablePath) {
   std::string missing = temp_path("does_not_exist.rays");
   EXPECT_EQ(input_error([&] { read_rays(missing); }), missing + ": cannot open file: No such file or directory");
   EXPECT_EQ(input_error([&] { read_hits(missing); }), missing + ": cannot open file: No such file or directory");
-  std::string unwritable = temp_path("no_such_dir/x.hits");
+  std::string unwritable = "/dev/null/x.hits";  // a missing directory would be made (util/atomic_file.h)
   try {
     write_hits(unwritable, {HitRecord()});
     ADD_FAILURE() << "write_hits did not throw";

@@ -4,13 +4,18 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "cli_runner.h"
 #include "image/exr_io.h"
 #include "image/image.h"
+#include "util/json_writer.h"
+#include "util/one_line.h"
 
 namespace ps {
 namespace {
@@ -61,6 +66,99 @@ TEST(RenderMessages, NoPreprocessPassesIsNotReportedAsUpsPassesThatFoundNothing)
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(r.output.find("in the UPS passes"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("warning: --preprocess-passes 0: no UPS pass ran"), std::string::npos) << r.output;
+}
+
+// Defect 21 of issue 26: messages were cut at 400 characters, so behind a
+// long path the problem itself was never printed. The path is shortened in
+// its middle (its start and its file name kept), the problem never.
+TEST(RenderMessages, ALongPathIsShortenedAndTheProblemStillPrinted) {
+  const std::string dir = scratch_dir("msg-long-path");
+  std::string deep = dir;
+  for (int i = 0; i < 30; ++i) deep += "/" + std::string(60, 'd');
+  const std::string scene = source_path("scenes/cornell.gltf");
+  struct Case {
+    std::string args, problem;
+  };
+  const std::vector<Case> cases = {
+      {"render " + scene + " --out " + deep + "/o.png", "o.png: --out must name an .exr file"},
+      {"render " + scene + " --out " + deep + "/o.exr --stats " + deep + "/o.exr", "o.exr: --stats is also --out"},
+      {"render " + deep + "/absent.gltf --out " + dir + "/o.exr", "absent.gltf: cannot open file: No such file or directory"},
+  };
+  for (const Case& c : cases) {
+    CliResult r = run_cli(c.args);
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_EQ(count_lines(r.output), 1) << r.output;
+    EXPECT_NE(r.output.find(c.problem), std::string::npos) << r.output;
+    EXPECT_LE(r.output.size(), 400u) << r.output;
+  }
+}
+
+// A word longer than kMaxWordChars keeps its start and its end (a path's
+// file name), never splitting a UTF-8 character; short words and the
+// spaces between words stay as they are.
+TEST(OneLine, ALongWordKeepsItsStartAndItsEnd) {
+  const std::string path = "/" + std::string(100, 'a') + "/" + std::string(300, 'b') + "/name.exr:";
+  const std::string line = one_line(path + " cannot write:  File too large", 400);
+  EXPECT_EQ(line, path.substr(0, kWordHeadChars) + "..." + path.substr(path.size() - (kMaxWordChars - kWordHeadChars - 3)) +
+                      " cannot write:  File too large");
+  std::string accents;
+  for (int i = 0; i < 200; ++i) accents += "\xc3\xa9";  // U+00E9, 2 bytes
+  const std::string cut = one_line(accents);
+  EXPECT_EQ(cut, accents.substr(0, kWordHeadChars) + "..." + accents.substr(accents.size() - 116));
+  EXPECT_EQ(one_line("a b\tc"), "a b c");
+}
+
+// Whether `text` is UTF-8 (RFC 3629: no overlong form, no surrogate, at
+// most U+10FFFF), as JSON must be (RFC 8259, section 8.1).
+bool is_utf8(const std::string& text) {
+  for (size_t i = 0; i < text.size();) {
+    const unsigned char c = (unsigned char)text[i];
+    const size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+    if (n == 0 || i + n > text.size()) return false;
+    uint32_t cp = n == 1 ? c : c & (0x7f >> n);
+    for (size_t k = 1; k < n; ++k) {
+      const unsigned char t = (unsigned char)text[i + k];
+      if ((t & 0xc0) != 0x80) return false;
+      cp = cp << 6 | (t & 0x3f);
+    }
+    const uint32_t least[5] = {0, 0, 0x80, 0x800, 0x10000};
+    if (cp < least[n] || cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff)) return false;
+    i += n;
+  }
+  return true;
+}
+
+// The JSON writer's strings (keys and values): escapes, UTF-8 kept, and
+// every byte that starts no UTF-8 character (a lone continuation, an
+// overlong form, a surrogate, beyond U+10FFFF, a cut sequence) as U+FFFD.
+TEST(JsonObject, StringsAreEscapedAndAlwaysUtf8) {
+  EXPECT_EQ(JsonObject::quote("a\"b\\c\n\t\x01"), "\"a\\\"b\\\\c\\n\\t\\u0001\"");
+  EXPECT_EQ(JsonObject::quote("\xc3\xa9 \xe2\x82\xac \xf0\x9f\x98\x80"), "\"\xc3\xa9 \xe2\x82\xac \xf0\x9f\x98\x80\"");
+  EXPECT_EQ(JsonObject::quote("\xff"), "\"\\ufffd\"");
+  EXPECT_EQ(JsonObject::quote("\x80x"), "\"\\ufffdx\"");
+  EXPECT_EQ(JsonObject::quote("\xc0\xaf"), "\"\\ufffd\\ufffd\"");              // overlong '/'
+  EXPECT_EQ(JsonObject::quote("\xed\xa0\x80"), "\"\\ufffd\\ufffd\\ufffd\"");    // U+D800
+  EXPECT_EQ(JsonObject::quote("\xf4\x90\x80\x80"), "\"\\ufffd\\ufffd\\ufffd\\ufffd\"");  // U+110000
+  EXPECT_EQ(JsonObject::quote("\xe2\x82"), "\"\\ufffd\\ufffd\"");             // cut short
+  JsonObject o;
+  o.add("k\xfe", "v\xfe").add("n", 1);
+  EXPECT_EQ(o.str(), "{\n  \"k\\ufffd\": \"v\\ufffd\",\n  \"n\": 1\n}");
+  EXPECT_TRUE(is_utf8(o.str()));
+}
+
+// Defect 15: --stats copied a scene path that is not UTF-8 byte for byte,
+// and the JSON was invalid. Each byte that is not UTF-8 is U+FFFD.
+TEST(RenderMessages, StatisticsOfAPathThatIsNotUtf8AreValidJson) {
+  const std::string dir = scratch_dir("msg-not-utf8") + "/sc\xff\xe9ne";
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy_file(source_path("scenes/cornell.gltf"), dir + "/c\xc3\xa9.gltf");
+  CliResult r = run_cli("render '" + dir + "/c\xc3\xa9.gltf' --method eyelight --width 8 --height 8 --out '" + dir +
+                        "/o.exr' --stats '" + dir + "/s.json'");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string stats = read_file_bytes(dir + "/s.json");
+  EXPECT_TRUE(is_utf8(stats)) << stats;
+  EXPECT_NE(stats.find("/sc\\ufffd\\ufffdne/c\xc3\xa9.gltf\""), std::string::npos) << stats;
+  EXPECT_NE(stats.find("/sc\\ufffd\\ufffdne/o.exr\""), std::string::npos) << stats;
 }
 
 TEST(NonFinitePixels, TheFirstIsNamedRowMajor) {

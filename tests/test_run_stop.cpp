@@ -12,8 +12,10 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <thread>
+#include <vector>
 
 #include "cli_runner.h"
 #include "image/exr_io.h"
@@ -34,22 +36,25 @@ std::string metadata(const Image& image, const std::string& key) {
   return "";
 }
 
+// In a child process: becomes the program started with `args`, its stdout
+// and stderr on descriptor `out`.
+[[noreturn]] void exec_program(const std::vector<std::string>& args, int out) {
+  dup2(out, 1);
+  dup2(out, 2);
+  std::vector<char*> argv;
+  std::string binary = PHOTONSHOOT_BINARY;
+  argv.push_back(binary.data());
+  std::vector<std::string> copy = args;
+  for (std::string& a : copy) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  execv(binary.c_str(), argv.data());
+  _exit(127);
+}
+
 // The program started with `args`, its output into `log`.
 pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
   const pid_t pid = fork();
-  if (pid == 0) {
-    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(fd, 1);
-    dup2(fd, 2);
-    std::vector<char*> argv;
-    std::string binary = PHOTONSHOOT_BINARY;
-    argv.push_back(binary.data());
-    std::vector<std::string> copy = args;
-    for (std::string& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(binary.c_str(), argv.data());
-    _exit(127);
-  }
+  if (pid == 0) exec_program(args, open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644));
   return pid;
 }
 
@@ -102,6 +107,99 @@ void expect_interrupted_run(int signal, const char* name, int expected_status) {
 TEST(Interrupts, SigintEndsTheRunAfterItsIterationWithMarkedOutputs) { expect_interrupted_run(SIGINT, "SIGINT", 130); }
 
 TEST(Interrupts, SigtermEndsTheRunAfterItsIterationWithMarkedOutputs) { expect_interrupted_run(SIGTERM, "SIGTERM", 143); }
+
+// The temporary files in dir (util/atomic_file.h), by name.
+std::vector<std::string> temporaries_in(const std::string& dir) {
+  std::vector<std::string> found;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+    if (e.path().filename().string().find(".tmp-") != std::string::npos) found.push_back(e.path().string());
+  return found;
+}
+
+// Waits (a guard, not a timing assertion) for a temporary to exist in dir.
+bool temporary_appears(const std::string& dir) {
+  for (int i = 0; i < 6000; ++i) {
+    if (!temporaries_in(dir).empty()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
+}
+
+// Defect 11 of issue 26: a signal the command does not catch ended it with
+// its temporaries left behind (`pt --reference` on SIGINT: the convergence
+// CSV's; SIGHUP anywhere). The process still ends by that signal.
+TEST(Interrupts, ASignalThatEndsTheProgramLeavesNoTemporary) {
+  const std::string dir = scratch_dir("interrupt-temporaries");
+  const std::string scene = source_path("scenes/cornell.gltf");
+  ASSERT_EQ(run_cli("render " + scene + " --method pt --spp 1 --width 16 --height 16 --quiet --out " + dir + "/ref.exr").status, 0);
+  struct Case {
+    std::vector<std::string> args;
+    int signal;
+  };
+  const std::vector<Case> cases = {
+      {{"--method", "pt", "--spp", "1", "--seconds", "1000"}, SIGINT},
+      {{"--method", "ups", "--iterations", "1000000000", "--photons", "2000"}, SIGHUP},
+      {{"--method", "ups", "--iterations", "1000000000", "--photons", "2000"}, SIGUSR1},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(strsignal(c.signal));
+    std::vector<std::string> args = {"render", scene, "--width", "16", "--height", "16", "--quiet", "--reference",
+                                     dir + "/ref.exr", "--out", dir + "/o.exr"};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    const pid_t pid = spawn(args, dir + "/log.txt");
+    ASSERT_TRUE(temporary_appears(dir));
+    kill(pid, c.signal);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == c.signal) << read_file_bytes(dir + "/log.txt");
+    EXPECT_EQ(temporaries_in(dir), std::vector<std::string>());
+  }
+}
+
+// The program started with `args`, its stdout and stderr a pipe whose
+// reading end is closed: every write to either fails (EPIPE, and SIGPIPE
+// unless ignored). Returns the raw wait status.
+int run_into_a_closed_pipe(const std::vector<std::string>& args) {
+  int fds[2];
+  if (pipe(fds) != 0) return -1;
+  close(fds[0]);
+  const pid_t pid = fork();
+  if (pid == 0) exec_program(args, fds[1]);
+  close(fds[1]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return status;
+}
+
+// Defect 3: a closed pipe on stderr killed an SPPM render at its first
+// progress line (SIGPIPE, exit 141) and nothing was written. SIGPIPE is
+// ignored: the messages are lost, the outputs are not.
+TEST(Interrupts, AClosedPipeOnStderrLosesTheMessagesNotTheRender) {
+  const std::string dir = scratch_dir("closed-stderr");
+  const int status = run_into_a_closed_pipe({"render", source_path("scenes/cornell.gltf"), "--method", "ups", "--iterations",
+                                             "3", "--photons", "300", "--width", "16", "--height", "16", "--out",
+                                             dir + "/o.exr"});
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+  EXPECT_EQ(metadata(read_exr(dir + "/o.exr"), "iterations_run"), "3");
+  EXPECT_TRUE(std::filesystem::exists(dir + "/o.png"));
+}
+
+// A closed descriptor 2 (`2>&-`): the first file the program opens would
+// be given descriptor 2, and the progress lines would go into it (here the
+// convergence CSV).
+TEST(Interrupts, AClosedStderrDescriptorTakesNoOutputFile) {
+  const std::string dir = scratch_dir("closed-descriptor");
+  const std::string scene = source_path("scenes/cornell.gltf");
+  ASSERT_EQ(run_cli("render " + scene + " --method pt --spp 1 --width 16 --height 16 --quiet --out " + dir + "/ref.exr").status, 0);
+  const CliResult r = testing::run_shell(std::string(PHOTONSHOOT_BINARY) + " render " + scene +
+                                         " --method ups --iterations 3 --photons 300 --width 16 --height 16 --reference " +
+                                         dir + "/ref.exr --out " + dir + "/o.exr 2>&- >/dev/null");
+  EXPECT_EQ(r.status, 0) << r.output;
+  const std::string csv = read_file_bytes(dir + "/o.convergence.csv");
+  EXPECT_EQ(csv.rfind("iteration,photon_paths,", 0), 0u) << csv;
+  EXPECT_EQ(csv.find("sppm"), std::string::npos) << csv;
+  EXPECT_EQ(count_lines(csv), 4) << csv;
+}
 
 std::string stats_value(const std::string& stats, const std::string& key) {
   const size_t at = stats.find("\"" + key + "\": ");

@@ -1,6 +1,7 @@
 // photonshoot render SCENE.gltf: read, check, build the BVH, render with
 // the chosen method, write the EXR (with the run's metadata), its PNG
 // preview and, if asked, the statistics and dumps.
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -9,6 +10,7 @@
 #include "cli/output_paths.h"
 #include "cli/variant.h"
 #include "geometry/bvh.h"
+#include "image/convergence_csv.h"
 #include "image/exr_io.h"
 #include "image/png_preview.h"
 #include "render/eyelight.h"
@@ -24,6 +26,7 @@
 #include "util/exact_text.h"
 #include "util/interrupt.h"
 #include "util/json_writer.h"
+#include "util/late_failures.h"
 #include "util/memory.h"
 #include "util/timer.h"
 
@@ -45,7 +48,10 @@ struct MethodResult {
   std::string stage;                   // what made the image, for a non-finite pixel's message
 };
 
-// The files a render writes, checked before it starts (README, "Outputs").
+// The files a render writes, checked before it starts (notes/formats.md,
+// "Outputs"): every one the run may write, the checkpoints up to its last
+// iteration and the dumps' files by name; those of --dump-every as the
+// numbered directories they go in.
 struct RenderFiles {
   std::string out, png, stats, dump;
 };
@@ -57,22 +63,40 @@ RenderFiles check_render_files(const Args& args, const std::string& scene_path) 
   if (!has_exr_extension(f.out))
     throw InputError(f.out + ": --out must name an .exr file (the PNG preview is written beside it)");
   f.png = preview_path_for(f.out);
-  std::vector<NamedPath> inputs = {{"the scene", scene_path}};
+  const bool sppm = args.method & kSppmMethods;
+  // Under a time budget (--iterations 0) there is no last iteration.
+  const int64_t last = sppm && args.integer(option::iterations) > 0 ? args.integer(option::iterations) : INT64_MAX;
+  std::vector<NamedPath> inputs = scene_inputs(scene_path);
   std::vector<NamedPath> outputs = {{"--out", f.out}, {"the PNG preview of --out", f.png}};
   if ((args.method & kTracingMethods) && args.has(option::reference)) {
     inputs.push_back({"--reference", args.text(option::reference)});
     outputs.push_back({"the convergence CSV of --reference", output_stem(f.out) + ".convergence.csv"});
+    for (int64_t i = 1; sppm && i <= last; i *= 2) {  // is_checkpoint: 1, 2, 4, ...
+      outputs.push_back({"a checkpoint of --reference", checkpoint_path(output_stem(f.out), i)});
+      if (i > last / 2) break;
+    }
   }
-  if ((args.method & kSppmMethods) && args.has(option::dump)) f.dump = args.text(option::dump);
-  if ((args.method & kSppmMethods) && args.integer(option::dump_every) > 0 && f.dump.empty())
-    throw InputError("--dump-every " + std::to_string(args.integer(option::dump_every)) +
-                     " needs --dump DIR (where the dumps go)");
+  if (sppm && args.has(option::dump)) f.dump = args.text(option::dump);
+  const int64_t every = sppm ? args.integer(option::dump_every) : 0;
+  if (every > 0 && f.dump.empty())
+    throw InputError("--dump-every " + std::to_string(every) + " needs --dump DIR (where the dumps go)");
   if (args.has(option::stats)) {
     f.stats = args.text(option::stats);
     outputs.push_back({"--stats", f.stats});
   }
-  check_outputs(inputs, outputs);
-  if (!f.dump.empty()) check_output_directory({"--dump", f.dump});
+  std::vector<NamedPath> directories;
+  std::vector<NumberedOutputs> numbered;
+  if (!f.dump.empty()) {
+    const std::vector<std::string> names = sppm_dump_names(args.method & kChainMethods, args.method == kOurs);
+    for (const std::string& name : names) outputs.push_back({"a file of --dump", f.dump + "/" + name});
+    directories.push_back({"--dump", f.dump});
+    if (every > 0)
+      numbered.push_back({"a file of --dump-every " + std::to_string(every), f.dump, names, [every, last](const std::string& sub) {
+                            const int64_t i = dump_dir_iteration(sub);
+                            return i > 0 && i % every == 0 && i <= last;
+                          }});
+  }
+  check_outputs(inputs, outputs, directories, numbered);
   return f;
 }
 
@@ -102,7 +126,7 @@ bool read_reference(const Args& args, const RenderContext& ctx, Image* reference
 }
 
 // Rounds of --spp paths per pixel, one without --seconds (render/pt/path_tracing_rounds.h).
-MethodResult render_pt(const RenderContext& ctx, const Args& args, const PathOptions& path) {
+MethodResult render_pt(const RenderContext& ctx, const Args& args, const PathOptions& path, LateFailures& late) {
   PathTracerSettings pt;
   pt.spp = int(args.integer(option::spp));
   pt.max_depth = path.max_depth;
@@ -111,8 +135,10 @@ MethodResult render_pt(const RenderContext& ctx, const Args& args, const PathOpt
   PathTracingRounds run;
   run.seconds = args.real(option::seconds);
   Image reference;
-  if (read_reference(args, ctx, &reference)) run.reference = &reference;
-  run.convergence_csv = output_stem(args.text(option::out)) + ".convergence.csv";
+  std::unique_ptr<ConvergenceCsv> convergence;
+  if (read_reference(args, ctx, &reference))
+    convergence = std::make_unique<ConvergenceCsv>(output_stem(args.text(option::out)) + ".convergence.csv", reference, late);
+  run.convergence = convergence.get();
   PathTracerStats s;
   MethodResult r;
   int64_t rounds = 0;
@@ -155,7 +181,7 @@ SppmSettings sppm_settings_from(const Args& args, const PathOptions& path) {
 }
 
 MethodResult render_sppm(const RenderContext& ctx, const Args& args, const PathOptions& path,
-                         const std::string& scene_path) {
+                         const std::string& scene_path, LateFailures& late) {
   const SppmSettings sppm = sppm_settings_from(args, path);
   ProgressiveRunSettings run;
   run.iterations = args.integer(option::iterations);
@@ -167,13 +193,16 @@ MethodResult render_sppm(const RenderContext& ctx, const Args& args, const PathO
   run.dump_every = args.integer(option::dump_every);
   if (args.has(option::dump)) run.dump_dir = args.text(option::dump);
   Image reference;
-  if (read_reference(args, ctx, &reference)) run.reference = &reference;
+  std::unique_ptr<ConvergenceCsv> convergence;
+  if (read_reference(args, ctx, &reference))
+    convergence = std::make_unique<ConvergenceCsv>(run.checkpoint_prefix + ".convergence.csv", reference, late);
+  run.convergence = convergence.get();
 
   MethodResult r;
   r.sppm = std::make_unique<SppmRenderer>(ctx, sppm);
   SppmRenderer& renderer = *r.sppm;
   catch_interrupts();  // SIGINT, SIGTERM: stop after this iteration, write what is done
-  run_progressive(renderer, run);
+  run_progressive(renderer, run, late);
   for (const std::string& w : renderer.warnings()) std::fprintf(stderr, "%s: warning: %s\n", scene_path.c_str(), w.c_str());
 
   r.image = renderer.image();
@@ -213,13 +242,14 @@ int run_render(const Args& args) {
   // A warning, not progress: --quiet keeps it.
   if (!note.empty()) std::fprintf(stderr, "photonshoot: %s\n", note.c_str());
   Timer render_timer;
+  LateFailures late;  // what fails once the render started: reported after its image
   MethodResult result;
   if (args.method == kEyelight) {
     result.image = render_eye_light(ctx);
     result.stage = "the eye-light preview";
   } else {
     const PathOptions path = path_options_from(args);
-    result = args.method == kPt ? render_pt(ctx, args, path) : render_sppm(ctx, args, path, scene_path);
+    result = args.method == kPt ? render_pt(ctx, args, path, late) : render_sppm(ctx, args, path, scene_path, late);
   }
   double render_seconds = render_timer.seconds();
 
@@ -232,9 +262,11 @@ int run_render(const Args& args) {
                                                {"render_seconds", std::to_string(render_seconds)}});
   if (!variant.empty()) image.metadata.emplace_back("variant", variant);
   for (const auto& [name, value] : args.values) image.metadata.emplace_back(name.substr(2), value);
-  // The image first, its preview, the statistics, then the dumps.
+  // The image first: what fails after it (its preview, the statistics, the
+  // dumps) costs only itself, and is reported once everything else is
+  // written (notes/formats.md, "Outputs").
   write_exr(files.out, image);
-  write_png_preview(files.png, image, exposure);
+  late.attempt([&] { write_png_preview(files.png, image, exposure); });
 
   if (!files.stats.empty()) {
     JsonObject params;
@@ -249,10 +281,10 @@ int run_render(const Args& args) {
     if (signal) stats.add("interrupted", interrupt_name(signal));
     if (!variant.empty()) stats.add("variant", variant);
     stats.add("parameters", params).add("counters", result.counters).add("timings", result.timings);
-    write_file_atomically(files.stats, stats.str() + "\n");
+    late.attempt([&] { write_file_atomically(files.stats, stats.str() + "\n"); });
   }
-  // --dump DIR after the image (a failing dump never loses the render).
-  if (result.sppm && !files.dump.empty()) dump_sppm_run(*result.sppm, files.dump);
+  if (result.sppm && !files.dump.empty()) late.attempt([&] { dump_sppm_run(*result.sppm, files.dump); });
+  late.throw_first("the render went on to its end and --out " + files.out + " was written");
   std::printf("wrote %s and %s (%dx%d, %s, %.2f s)\n", files.out.c_str(), files.png.c_str(), width, height,
               method.c_str(), render_seconds);
   if (signal) {

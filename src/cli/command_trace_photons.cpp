@@ -57,7 +57,7 @@ int run_trace_photons(const Args& args) {
     throw InputError("--seed and --pass choose the UPS pass of --write-u; without it they would be ignored");
 
   std::vector<NamedPath> outputs = {{"the photons file", out_path}};
-  std::vector<NamedPath> inputs = {{"the scene", scene_path}};
+  std::vector<NamedPath> inputs = scene_inputs(scene_path);
   (write_u > 0 ? outputs : inputs).push_back({"the primary-sample file", u_path});
   check_outputs(inputs, outputs);
   Scene scene = read_gltf(scene_path);

@@ -18,7 +18,9 @@ namespace ps {
 int run_trace_rays(const Args& args) {
   std::vector<NamedPath> outputs = {{"the hits file", args.positional[2]}};
   if (args.has(option::stats)) outputs.push_back({"--stats", args.text(option::stats)});
-  check_outputs({{"the scene", args.positional[0]}, {"the rays file", args.positional[1]}}, outputs);
+  std::vector<NamedPath> inputs = scene_inputs(args.positional[0]);
+  inputs.push_back({"the rays file", args.positional[1]});
+  check_outputs(inputs, outputs);
   Scene scene = read_gltf(args.positional[0]);
   for (const std::string& w : scene.warnings) std::fprintf(stderr, "%s: warning: %s\n", args.positional[0].c_str(), w.c_str());
   std::vector<Ray> rays = read_rays(args.positional[1]);

@@ -1,5 +1,8 @@
 // photonshoot: the command line. Dispatches to a command; turns errors into
 // one line on stderr and the exit status (0 ok, 1 failed run, 2 bad input).
+#include <fcntl.h>
+
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <exception>
@@ -9,6 +12,7 @@
 
 #include "cli/commands.h"
 #include "util/error.h"
+#include "util/fatal_signals.h"
 #include "util/memory.h"
 #include "util/one_line.h"
 
@@ -35,12 +39,26 @@ int report(const char* command, const std::string& message, int status) {
   return status;
 }
 
+// Descriptors 0, 1 and 2 that the caller closed (`2>&-`) are opened on
+// /dev/null (the lowest free descriptor is the one closed): else the first
+// file the program opens would get one of them, and its messages (the
+// progress line on stderr) would go into that file.
+void open_standard_descriptors() {
+  for (int fd = 0; fd <= 2; ++fd)
+    if (fcntl(fd, F_GETFD) == -1 && errno == EBADF) open("/dev/null", fd == 0 ? O_RDONLY : O_WRONLY);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  open_standard_descriptors();
   // A file-size limit then fails the write (EFBIG), which names the file
   // and exits 1, instead of killing the process mid-file.
   std::signal(SIGXFSZ, SIG_IGN);
+  // A closed pipe on stdout or stderr then fails the write (EPIPE): the
+  // messages are lost, never the render or its files (issue 26, defect 3).
+  std::signal(SIGPIPE, SIG_IGN);
+  ps::remove_temporaries_on_fatal_signals();
   std::vector<std::string> words(argv + 1, argv + argc);
   if (words.empty() || words[0] == "--help" || words[0] == "-h" || words[0] == "help") {
     std::fputs(ps::help_text("").c_str(), words.empty() ? stderr : stdout);

@@ -64,11 +64,21 @@ void check_writable(const Image& image) {
 // OpenEXR's output stream over an AtomicFile: every write is checked. The
 // library writes its offset table from OutputFile's destructor and swallows
 // errors there; the AtomicFile remembers them and commit() reports them.
+// That destructor asks for the position outside its try: tellp() must not
+// throw, or a write that failed in writePixels (a file past stdio's 4 KB
+// buffer on a full disk) ends the program in std::terminate (issue 26,
+// defect 2). Its failure, too, is the AtomicFile's to report.
 class AtomicExrStream : public Imf::OStream {
  public:
   explicit AtomicExrStream(AtomicFile& file) : Imf::OStream(file.target().c_str()), file_(file) {}
   void write(const char c[], int n) override { file_.write(c, size_t(n)); }
-  uint64_t tellp() override { return file_.tell(); }
+  uint64_t tellp() override {
+    try {
+      return file_.tell();
+    } catch (const RunError&) {
+      return 0;
+    }
+  }
   void seekp(uint64_t pos) override { file_.seek(pos); }
 
  private:

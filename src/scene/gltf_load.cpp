@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
+#include <fstream>
 #include <new>
 
 #include "scene/gltf_error.h"
@@ -136,6 +137,81 @@ tinygltf::Model load_gltf_model(const std::string& path, std::vector<std::string
     throw gltf_error(path, err.empty() ? "tinygltf could not read the file" : first_line(err));
   append_lines(warn, warnings);
   return model;
+}
+
+namespace {
+
+// The bytes that hold the JSON: the whole .gltf, a .glb's header and JSON
+// chunk only (its BIN chunk may be large).
+std::vector<unsigned char> json_bytes(const std::string& path, bool binary) {
+  if (!binary) return read_input_file(path);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  const std::streamoff size = in.tellg();
+  std::vector<unsigned char> bytes(20);
+  in.seekg(0);
+  if (!in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(bytes.size()))) return {};
+  const uint64_t length = read_u32_le(bytes.data() + 12);
+  if (std::streamoff(20 + length) > size) return {};  // json_text refuses it too
+  bytes.resize(size_t(20 + length));
+  in.read(reinterpret_cast<char*>(bytes.data() + 20), std::streamsize(length));
+  return bytes;
+}
+
+// tinygltf's decoding of a URI (dlib's urldecode): "+" is a space, "%XY" the byte 0xXY.
+int hex_digit(char c) {
+  return c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : c >= 'A' && c <= 'F' ? c - 'A' + 10 : 0;
+}
+
+std::string percent_decoded(const std::string& uri) {
+  std::string out;
+  for (size_t i = 0; i < uri.size(); ++i) {
+    if (uri[i] == '+') {
+      out += ' ';
+    } else if (uri[i] == '%' && i + 2 < uri.size()) {
+      out += char(hex_digit(uri[i + 1]) << 4 | hex_digit(uri[i + 2]));
+      i += 2;
+    } else {
+      out += uri[i];
+    }
+  }
+  return out;
+}
+
+// tinygltf's JoinPath.
+std::string joined(const std::string& dir, const std::string& name) {
+  return dir.empty() ? name : dir.back() == '/' ? dir + name : dir + "/" + name;
+}
+
+}  // namespace
+
+std::vector<std::string> gltf_external_files(const std::string& path) {
+  std::vector<std::string> files;
+  try {
+    if (!input_file_problem(path).empty()) return files;
+    const bool binary = is_binary_gltf(path);
+    const std::vector<unsigned char> bytes = json_bytes(path, binary);
+    const JsonText text = json_text(bytes, binary);
+    if (!text.data) return files;
+    const JsonParseResult json = parse_json(text.data, text.size, kMaxJsonDepth);
+    if (!json.ok) return files;
+    for (const char* kind : {"buffers", "images"}) {
+      const JsonValue* list = json_member(json.root, kind);
+      if (!list || list->kind != JsonValue::Kind::array) continue;
+      for (const JsonValue& item : list->items) {
+        const JsonValue* uri = json_member(item, "uri");
+        if (!uri || uri->kind != JsonValue::Kind::string || uri->text.empty() || tinygltf::IsDataURI(uri->text)) continue;
+        const std::string name = percent_decoded(uri->text);
+        for (const std::string& dir : {base_directory(path), std::string(".")})
+          if (file_exists(joined(dir, name), nullptr)) {
+            files.push_back(joined(dir, name));
+            break;
+          }
+      }
+    }
+  } catch (const std::exception&) {
+    files.clear();  // the reader says what is wrong with the file
+  }
+  return files;
 }
 
 }  // namespace ps

@@ -1,31 +1,15 @@
 #include "sppm/progressive_run.h"
 
 #include <cstdio>
-#include <memory>
+#include <string>
 
 #include "image/exr_io.h"
-#include "image/metrics.h"
 #include "sppm/sppm_dump.h"
-#include "util/atomic_file.h"
 #include "util/deadline.h"
 #include "util/interrupt.h"
 #include "util/timer.h"
 
 namespace ps {
-
-namespace {
-
-void write_convergence_row(AtomicFile& csv, const SppmRenderer& renderer, const Image& reference, const Image& image,
-                           double render_seconds) {
-  ImageMetrics m = compare_images(reference, image);
-  char row[256];
-  std::snprintf(row, sizeof row, "%lld,%llu,%.6f,%.9g,%.9g\n", (long long)renderer.iterations(),
-                (unsigned long long)renderer.photon_paths(), render_seconds, m.rmse, m.relmse);
-  csv.write(row);
-  csv.flush();  // rows reach the temporary file as they are written
-}
-
-}  // namespace
 
 std::string iteration_dump_dir(const std::string& dir, int64_t i) {
   char name[32];
@@ -33,15 +17,22 @@ std::string iteration_dump_dir(const std::string& dir, int64_t i) {
   return dir + name;
 }
 
-double run_progressive(SppmRenderer& renderer, const ProgressiveRunSettings& settings) {
-  // Written to a temporary file beside the target, renamed at the end of
-  // the run (interrupted too); a failed run leaves the previous CSV.
-  std::unique_ptr<AtomicFile> csv;
-  if (settings.reference) {
-    csv = std::make_unique<AtomicFile>(settings.checkpoint_prefix + ".convergence.csv");
-    csv->write("iteration,photon_paths,render_seconds,rmse,relmse\n");
-    csv->flush();
-  }
+int64_t dump_dir_iteration(const std::string& name) {
+  const std::string prefix = "iter-";
+  if (name.size() <= prefix.size() || name.size() > prefix.size() + 18 || name.rfind(prefix, 0) != 0 ||
+      name.find_first_not_of("0123456789", prefix.size()) != std::string::npos)
+    return 0;
+  const int64_t i = std::stoll(name.substr(prefix.size()));
+  return iteration_dump_dir("", i) == "/" + name ? i : 0;
+}
+
+std::string checkpoint_path(const std::string& prefix, int64_t i) {
+  char name[32];
+  std::snprintf(name, sizeof name, ".iter%04lld.exr", (long long)i);
+  return prefix + name;
+}
+
+double run_progressive(SppmRenderer& renderer, const ProgressiveRunSettings& settings, LateFailures& late) {
   double render_seconds = 0;
   double last_drawn = -1;
   for (;;) {
@@ -62,21 +53,19 @@ double run_progressive(SppmRenderer& renderer, const ProgressiveRunSettings& set
                    (unsigned long long)renderer.photon_paths(), render_seconds);
       std::fflush(stderr);
     }
-    if (settings.reference && is_checkpoint(i)) {
-      Image image = renderer.image();
-      write_convergence_row(*csv, renderer, *settings.reference, image, render_seconds);
-      char name[32];
-      std::snprintf(name, sizeof name, ".iter%04lld.exr", (long long)i);
-      write_exr(settings.checkpoint_prefix + name, image);
+    if (settings.convergence && is_checkpoint(i)) {
+      const Image image = renderer.image();
+      settings.convergence->add_row(i, renderer.photon_paths(), render_seconds, image);
+      late.attempt([&] { write_exr(checkpoint_path(settings.checkpoint_prefix, i), image); });
     }
     if (settings.dump_every > 0 && i % settings.dump_every == 0)
-      dump_sppm_run(renderer, iteration_dump_dir(settings.dump_dir, i));
+      late.attempt([&] { dump_sppm_run(renderer, iteration_dump_dir(settings.dump_dir, i)); });
   }
   // The last iteration ends the curve even when it is no checkpoint (a
   // time budget rarely ends on a power of two).
-  if (settings.reference && renderer.iterations() > 0 && !is_checkpoint(renderer.iterations()))
-    write_convergence_row(*csv, renderer, *settings.reference, renderer.image(), render_seconds);
-  if (csv) csv->commit();
+  if (settings.convergence && renderer.iterations() > 0 && !is_checkpoint(renderer.iterations()))
+    settings.convergence->add_row(renderer.iterations(), renderer.photon_paths(), render_seconds, renderer.image());
+  if (settings.convergence) settings.convergence->commit();
   if (!settings.quiet)
     std::fprintf(stderr, "\rsppm: %lld iterations, %llu photon paths, %.2f s\n", (long long)renderer.iterations(),
                  (unsigned long long)renderer.photon_paths(), render_seconds);

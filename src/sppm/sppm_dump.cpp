@@ -74,4 +74,14 @@ void dump_sppm_run(const SppmRenderer& renderer, const std::string& dir) {
   }
 }
 
+std::vector<std::string> sppm_dump_names(bool chain, bool maps) {
+  std::vector<std::string> names = {"hit_points.csv", "radius.exr", "photon_count.exr", "flux.exr",
+                                    "photon_distribution.exr", "photon_distribution.png"};
+  if (chain) names.push_back("flux_chain.exr");
+  if (maps)
+    for (const char* map : {"visual_raw", "visual", "density_raw", "density", "scale", "scalar"})
+      for (const char* extension : {".exr", ".png"}) names.push_back(std::string(map) + extension);
+  return names;
+}
+
 }  // namespace ps

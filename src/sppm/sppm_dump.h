@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "sppm/sppm_renderer.h"
 
@@ -17,5 +18,10 @@ void dump_sppm_state(const SppmRenderer& renderer, int width, int height, const 
 // photon distribution so far. A file that cannot be written throws
 // RunError "--dump DIR: ..." naming it.
 void dump_sppm_run(const SppmRenderer& renderer, const std::string& dir);
+
+// The names of the files dump_sppm_run writes into its directory, for a
+// method with a chain (`rapt`, `ours`: flux_chain.exr) and with maps
+// (`ours`): checked as outputs before the work (cli/output_paths.h).
+std::vector<std::string> sppm_dump_names(bool chain, bool maps);
 
 }  // namespace ps

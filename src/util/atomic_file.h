@@ -5,6 +5,14 @@
 // failure the temporary is removed, the previous target is left as it was,
 // and RunError("<target>: cannot write: <reason>") is thrown (exit 1), or
 // "<target>: cannot write <kind>: <reason>" for a file given a kind ("EXR").
+// The temporary is ".NAME.tmp-XXXXXX", NAME cut short when the whole would
+// not fit in the file system's longest name; a signal that ends the process
+// removes it (util/fatal_signals.h). Missing directories of the target are
+// made when the file is opened. A target that exists must be a regular file
+// that is not write-protected (no write permission bit, or not writable by
+// this process): it is never replaced, the policy of issue 26, defect 13. A
+// replaced target keeps its permission bits; a new one gets 0666 less the
+// umask, as fopen would give it.
 #pragma once
 
 #include <cstdint>
@@ -15,8 +23,9 @@ namespace ps {
 
 class AtomicFile {
  public:
-  // Creates the temporary file; throws RunError when the directory does not
-  // take it (missing, not a directory, read-only, full).
+  // Creates the temporary file; throws RunError when the target may not be
+  // replaced (above) or the directory does not take it (not a directory,
+  // read-only, full), or its name is too long for the file system.
   explicit AtomicFile(const std::string& target, const std::string& kind = "");
   // Removes the temporary file unless commit() succeeded.
   ~AtomicFile();
@@ -47,6 +56,11 @@ class AtomicFile {
   FILE* file_ = nullptr;
   bool committed_ = false;
 };
+
+// Why an AtomicFile may not replace `target`: "it exists and is not a
+// regular file", "the file is write-protected (mode 0444) and is not
+// replaced"; "" when it may, or when there is no such file.
+std::string replace_problem(const std::string& target);
 
 // The whole file in one call.
 void write_file_atomically(const std::string& target, const std::string& bytes, const std::string& kind = "");

@@ -41,28 +41,54 @@ class JsonObject {
     return out + std::string(size_t(indent), ' ') + "}";
   }
 
+  // A JSON string (RFC 8259, section 7) of the bytes of `s`: quote,
+  // backslash and control characters escaped; each byte that does not
+  // belong to a UTF-8 character (a Linux path may hold any bytes) is
+  // U+FFFD, so the file is always UTF-8 (section 8.1; issue 26, defect 15).
   static std::string quote(const std::string& s) {
     std::string out = "\"";
-    for (char c : s) {
-      switch (c) {
-        case '"': out += "\\\""; break;
-        case '\\': out += "\\\\"; break;
-        case '\n': out += "\\n"; break;
-        case '\t': out += "\\t"; break;
-        default:
-          if (static_cast<unsigned char>(c) < 0x20) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\u%04x", c);
-            out += buf;
-          } else {
-            out += c;
-          }
-      }
+    for (size_t i = 0; i < s.size();) {
+      const size_t n = utf8_length(s, i);
+      if (n == 0) out += "\\ufffd";
+      else if (n > 1) out.append(s, i, n);
+      else out += escaped(s[i]);
+      i += n == 0 ? 1 : n;
     }
     return out + "\"";
   }
 
  private:
+  // One ASCII character inside a JSON string.
+  static std::string escaped(char c) {
+    switch (c) {
+      case '"': return "\\\"";
+      case '\\': return "\\\\";
+      case '\n': return "\\n";
+      case '\t': return "\\t";
+      default:
+        if (static_cast<unsigned char>(c) >= 0x20) return std::string(1, c);
+        char buf[8];
+        std::snprintf(buf, sizeof buf, "\\u%04x", unsigned(c));
+        return buf;
+    }
+  }
+  // The bytes of the UTF-8 character at s[i] (RFC 3629: no overlong form,
+  // no surrogate, at most U+10FFFF), or 0 when none starts there.
+  static size_t utf8_length(const std::string& s, size_t i) {
+    const unsigned char lead = static_cast<unsigned char>(s[i]);
+    if (lead < 0x80) return 1;
+    const size_t n = lead >= 0xc2 && lead <= 0xdf ? 2 : lead >= 0xe0 && lead <= 0xef ? 3 : lead >= 0xf0 && lead <= 0xf4 ? 4 : 0;
+    if (n == 0 || i + n > s.size()) return 0;
+    uint32_t code = lead & (0x7f >> n);
+    for (size_t k = 1; k < n; ++k) {
+      const unsigned char next = static_cast<unsigned char>(s[i + k]);
+      if ((next & 0xc0) != 0x80) return 0;
+      code = code << 6 | (next & 0x3f);
+    }
+    const uint32_t least[5] = {0, 0, 0x80, 0x800, 0x10000};
+    if (code < least[n] || code > 0x10ffff || (code >= 0xd800 && code <= 0xdfff)) return 0;
+    return n;
+  }
   // Nested objects were rendered at indent 0: shift their lines to this depth.
   static std::string reindent(const std::string& v, int indent) {
     std::string out;

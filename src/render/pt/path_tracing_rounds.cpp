@@ -3,12 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <memory>
 #include <stdexcept>
 
-#include "image/metrics.h"
 #include "math/rng.h"
-#include "util/atomic_file.h"
 #include "util/timer.h"
 
 namespace ps {
@@ -17,14 +14,6 @@ namespace {
 
 // The checkpoints of sppm/progressive_run.h: 1, 2, 4, 8, ...
 bool is_round_checkpoint(int64_t r) { return r > 0 && (r & (r - 1)) == 0; }
-
-void write_row(AtomicFile& csv, const Image& reference, const Image& image, int64_t rounds, double seconds) {
-  ImageMetrics m = compare_images(reference, image);
-  char row[256];
-  std::snprintf(row, sizeof row, "%lld,0,%.6f,%.9g,%.9g\n", (long long)rounds, seconds, m.rmse, m.relmse);
-  csv.write(row);
-  csv.flush();
-}
 
 }  // namespace
 
@@ -62,12 +51,6 @@ Image round_mean_image(const RoundMean& sum, int width, int height) {
 Image render_path_traced_rounds(const RenderContext& ctx, const PathTracerSettings& settings,
                                 const PathTracingRounds& run, PathTracerStats* stats, int64_t* rounds,
                                 double* render_seconds) {
-  std::unique_ptr<AtomicFile> csv;
-  if (run.reference) {
-    csv = std::make_unique<AtomicFile>(run.convergence_csv);
-    csv->write("iteration,photon_paths,render_seconds,rmse,relmse\n");
-    csv->flush();
-  }
   PathTracerSettings round = settings;
   round.quiet = settings.quiet || run.seconds > 0;  // one progress line per round would flood stderr
   RoundMean sum;
@@ -81,12 +64,12 @@ Image render_path_traced_rounds(const RenderContext& ctx, const PathTracerSettin
     if (sum.rounds == 0) first = image;
     add_round(sum, image);
     seconds += t.seconds();
-    if (csv && is_round_checkpoint(sum.rounds)) write_row(*csv, *run.reference, current(), sum.rounds, seconds);
+    if (run.convergence && is_round_checkpoint(sum.rounds)) run.convergence->add_row(sum.rounds, 0, seconds, current());
   } while (run.seconds > 0 && seconds < run.seconds);
   Image image = current();
-  if (csv) {
-    if (!is_round_checkpoint(sum.rounds)) write_row(*csv, *run.reference, image, sum.rounds, seconds);
-    csv->commit();
+  if (run.convergence) {
+    if (!is_round_checkpoint(sum.rounds)) run.convergence->add_row(sum.rounds, 0, seconds, image);
+    run.convergence->commit();
   }
   if (!settings.quiet && run.seconds > 0)
     std::fprintf(stderr, "pt: %lld rounds of %d paths per pixel, %.2f s\n", (long long)sum.rounds, settings.spp,

@@ -11,15 +11,15 @@
 #include <string>
 #include <vector>
 
+#include "image/convergence_csv.h"
 #include "image/image.h"
 #include "render/pt/path_tracer.h"
 
 namespace ps {
 
 struct PathTracingRounds {
-  double seconds = 0;                // 0: one round
-  const Image* reference = nullptr;  // with it: the convergence CSV
-  std::string convergence_csv;       // where it goes (written whole or not at all)
+  double seconds = 0;                     // 0: one round
+  ConvergenceCsv* convergence = nullptr;  // with it: the convergence CSV (image/convergence_csv.h)
 };
 
 // The seed of round r: the run's for round 0, then mixed (math/rng.h).
