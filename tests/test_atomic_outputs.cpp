@@ -318,6 +318,27 @@ TEST(ProgressiveRun, ACheckpointADumpOrTheCsvThatFailsMidRunCostsNothingElse) {
   EXPECT_THROW(late.throw_first("the image was written"), RunError);
 }
 
+// After the image, too, a file that fails costs only itself: a rapt run
+// of 300 iterations at 4x4 has 25 KB of statistics (an entry per chain
+// pass) and files of at most 2 KB, so under a 4 KB file-size limit only
+// --stats fails; the dump written after it is whole, and the message names
+// the statistics.
+TEST(AtomicOutputs, StatisticsThatFailAfterTheImageCostOnlyThemselves) {
+  const std::string dir = scratch_dir("atomic-late-stats");
+  CliResult r = testing::run_cli_in_shell(
+      "ulimit -f 8;", "render " + source_path("scenes/cornell.gltf") +
+                          " --method rapt --iterations 300 --photons 50 --width 4 --height 4 --quiet --out " + dir +
+                          "/o.exr --stats " + dir + "/s.json --dump " + dir + "/dump");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_EQ(count_lines(r.output), 1) << r.output;
+  EXPECT_EQ(r.output.rfind("photonshoot render: " + dir + "/s.json: cannot write: File too large; ", 0), 0u) << r.output;
+  EXPECT_EQ(read_exr(dir + "/o.exr").width, 4);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/o.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/s.json"));
+  EXPECT_EQ(read_exr(dir + "/dump/flux_chain.exr").width, 4);
+  EXPECT_EQ(files_besides(dir, {"o.exr", "o.png", "dump"}), std::vector<std::string>());
+}
+
 // Defect 10: a legal name of 244 to 255 bytes failed after the render,
 // its temporary's name (12 bytes longer) being too long. A name the file
 // system cannot hold (a checkpoint's, 9 bytes longer than --out's) is
