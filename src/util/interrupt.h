@@ -1,7 +1,9 @@
 // SIGINT and SIGTERM as a request to stop (README, "Interrupts"): the
 // handler only records the signal (a sig_atomic_t), the progressive render
 // reads it between iterations and at its photon passes' checkpoints, then
-// writes what it has and exits 128 + the signal.
+// writes what it has and exits 128 + the signal. Every other signal that
+// ends the program, and these two outside an SPPM render, removes the
+// temporary files first (util/fatal_signals.h).
 #pragma once
 
 namespace ps {
