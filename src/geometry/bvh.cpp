@@ -187,8 +187,8 @@ bool closest_hit(const std::vector<BvhWideNode>& nodes, const std::vector<Triang
   int32_t best_number = -1;
   Real tmax = ray.tmax;
   // Two walks, not one with a branch per leaf: the scalar trees' walk then
-  // neither builds the 4-lane ray nor carries it in its closure (about 35
-  // instructions per ray on the Door, 4-5 % of its rays per second).
+  // neither builds the 4-lane ray nor carries it in its closure, a cost
+  // every short walk of a small scene would pay (notes/speed.md, "BVH").
   if constexpr (!kBlocks) {
     traverse(nodes, leaf_start(blocks, triangles), ray, tmax, [&](uint32_t first, uint32_t count) {
       for (uint32_t i = first; i < first + count; ++i) {

@@ -12,8 +12,9 @@
 
 namespace ps {
 
-// 32 bytes: two nodes per 64-byte cache line. The build's output, which
-// the wide tree (bvh_wide.h) is collapsed from; no query walks it.
+// 32 bytes: two nodes per 64-byte cache line. The build's output: the
+// plain tier walks it (bvh_plain.h), the fast tier the wide tree collapsed
+// from it (bvh_wide.h).
 struct BvhNode {
   Aabb bounds;
   uint32_t offset = 0;  // leaf: first triangle (tree order); interior: index of the first child (the second follows)
@@ -23,17 +24,17 @@ struct BvhNode {
 static_assert(sizeof(BvhNode) == 32, "BvhNode should stay 32 bytes");
 
 // Leaves tested one triangle at a time (the scalar test) hold up to 4.
-// Tested in blocks of 4 (triangle_intersect4.h), up to 8: two blocks.
-// Against 4, 8 gave 5-9 % more rays per second on the 129K-triangle
-// Cornell (a third of the nodes); 12 and 16 gained no more.
+// Tested in blocks of 4 (triangle_intersect4.h), up to 8: two blocks, so
+// that a large tree has far fewer nodes to load for the same triangle
+// tests; larger leaves gained nothing more (notes/speed.md, "BVH").
 constexpr int kBvhMaxLeafTriangles = 8;
 constexpr int kBvhMaxScalarLeafTriangles = 4;
 
 // Blocks of 4 pay only in trees of many triangles, whose nodes miss the
-// caches: at 129K triangles 5 % more rays per second. On the small scenes
-// (Door, Dark Room, Cornell), where the whole tree stays in cache, every
-// block cost tried (1 to 4 node visits) lost 0-11 % against scalar leaves
-// (the Dark Room 5 % with cost 4), so they keep those.
+// caches, where fewer and larger leaves save node loads. In a small tree,
+// which stays in cache, every block price the SAH was given (1 to 4 node
+// visits) lost against scalar leaves, so trees below this size keep those
+// (notes/speed.md, "BVH").
 constexpr size_t kBvhBlockLeavesFrom = size_t(1) << 15;  // triangles
 
 // The deepest tree the build makes (bvh_build.cpp) and the Bvh accepts;

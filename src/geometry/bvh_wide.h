@@ -15,11 +15,9 @@
 
 namespace ps {
 
-// 8 children, two SSE groups of 4: against 4 (one group) 8 gave 16 % more
-// rays per second on the 129K-triangle Cornell and 9-15 % on the small
-// scenes. 16 gave 6-10 % more on the Dark Room and the Cornell but none on
-// the Door or at 129K, with 512-byte nodes mostly empty (1.7 times the
-// node memory at 129K): left out (notes/design.md, "Speed").
+// 8 children, two SSE groups of 4: a shallower tree than 4 give, faster
+// on every scene measured. 16 would make 512-byte nodes, mostly empty, for
+// a gain on some scenes only: left out (notes/speed.md, "BVH").
 constexpr int kBvhWidth = 8;
 static_assert(kBvhWidth % 4 == 0, "the slab test works on groups of 4 SSE lanes");
 

@@ -148,8 +148,8 @@ inline bool intersect_triangle(const WatertightRay& r, Real tmin, Real tmax, con
 void fill_hit(const Triangle& tri, int32_t number, const TriangleHit& th, Hit* hit);
 // The same with the triangle's unit_normal computed beforehand (the BVH
 // keeps one per triangle): the same bits. Inline: a call returned through
-// memory, and reading the TriangleHit back stalled on its stores (about 3 %
-// of the path tracer's time, notes/design.md "Speed").
+// memory, and reading the TriangleHit back stalled on its stores
+// (notes/speed.md, "Path tracer").
 inline void fill_hit(const Triangle& tri, const Vec3& unit_ng, int32_t number, const TriangleHit& th, Hit* hit) {
   const Vec3 &p0 = tri.p[0], &p1 = tri.p[1], &p2 = tri.p[2];
   hit->t = th.t;

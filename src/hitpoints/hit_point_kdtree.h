@@ -57,8 +57,8 @@ inline bool in_ball(const Vec3& q, const Vec3& p, Real r) {
 class HitPointKdTree {
  public:
   // Scanning a leaf's contiguous points is cheaper than another level of
-  // box tests: of 4, 8, 16 and 32, 16 was fastest for 307K hit points and
-  // pixel-sized radii (1M photon queries in about 0.35 s).
+  // box tests, up to a point: 16 was the fastest of the sizes tried, for
+  // pixel-sized radii (notes/speed.md, "Hit point kd-tree").
   static constexpr uint32_t kLeafSize = 16;
 
   HitPointKdTree() = default;  // the empty tree: every query finds nothing

@@ -108,8 +108,8 @@ void MaxImportanceGrid::build(const std::vector<HitPoint>& hit_points, const std
   m_.clear();
   // At most one group and one block per point: reserved once, these arrays
   // never grow by copying (a first build would touch the pages of every
-  // smaller copy; a page first touched costs 8-10 us on the machine
-  // measured, notes/design.md). Reserved pages not written cost nothing.
+  // smaller copy, and a page first touched is a page fault: notes/speed.md,
+  // "M(p) grid"). Reserved pages not written cost nothing.
   group_radius_.reserve(hit_points.size());
   group_keys_.reserve(hit_points.size());
   group_boxes_.reserve(hit_points.size());

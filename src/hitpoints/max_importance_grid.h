@@ -31,9 +31,9 @@
 // force's; only points that cannot raise the maximum are skipped, and the
 // maximum of a set does not depend on the order it is taken in.
 //
-// The layout is what a query reads, in few cache lines (on the Door most
-// queries lie outside the points' bounds, and most corners of the rest in
-// empty buckets): the bounds widened by the reach are kept as the floats
+// The layout is what a query reads, in few cache lines (most queries lie
+// outside the points' bounds, and most corners of the rest in empty
+// buckets): the bounds widened by the reach are kept as the floats
 // that give a float q the same answer as the double test (the least float
 // >= lo - reach, the largest <= hi + reach), so the first test, inline in
 // the caller, is six float compares; a bit per bucket says whether it holds a
@@ -88,8 +88,9 @@ class MaxImportanceGrid {
   // max(best, the largest m_j over hit points j with in_ball(q, p_j, r)
   // and dot(w, n_j) > 0); best itself when there is none. Passing the best
   // of earlier deposits lets the scan skip what cannot beat it.
-  // Inline up to the bounds test: most deposits return there (on the Door
-  // 79 %, in the room the camera does not see), without a call.
+  // Inline up to the bounds test: most deposits return there (those in
+  // the part of a scene the camera does not see), without a call
+  // (notes/speed.md, "M(p) grid").
   double max_facing_within(const Vec3& q, const Vec3& w, double best) const {
     if (best >= max_m_ || !within_query_bounds(q)) return best;
     return search(q, w, best);
@@ -240,9 +241,9 @@ class MaxImportanceGrid {
   std::vector<double> m_;              // the exact m of blocks_[k] lane i at 4 k + i
   // Build scratch, kept for its memory: each hit point's unmasked bucket,
   // the bucket offsets, the hit points by bucket with what the sort reads
-  // of them in one place (24 bytes: a first build touches every page of
-  // it, at 8-10 us a page on the machine measured; the position and
-  // radius are read by number when the blocks are written).
+  // of them in one place (24 bytes, no more: a first build touches every
+  // page of it, each a page fault, notes/speed.md, "M(p) grid"; the
+  // position and radius are read by number when the blocks are written).
   struct Entry {
     Vec3 n;
     uint32_t hit_point;

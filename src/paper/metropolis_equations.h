@@ -55,9 +55,9 @@ double mutation_offset(double xi, double d);
 // powf for each coordinate (xi in [0, 1) is the caller's). It has
 // mutation_offset's law up to float rounding (relative error about 1e-6 in
 // s: the exponent's rounding times |log s|, and powf's), and a coordinate
-// is a float; powf costs half of pow (issue 13). The proposal stays
-// symmetric whatever the offset's law: its sign is + or - with probability
-// 1/2 and its size does not depend on u.
+// is a float; powf costs less than pow (notes/speed.md, "Mutation"). The
+// proposal stays symmetric whatever the offset's law: its sign is + or -
+// with probability 1/2 and its size does not depend on u.
 float mutation_exponent_in_float(double d);
 inline float mutation_offset_in_float(float xi, float exponent) { return std::pow(xi, exponent); }
 

@@ -67,8 +67,9 @@ void MetropolisShooter::evaluate(ChainPath& p, const PassView& view) const {
 // The traced candidates visible under r_vis (Table 1's second definition).
 // The paper's F tells it: every pixel's m > 0, so M U > 0 exactly when
 // U = 1. RAPT's target does not need r_vis: its share is only a statistic,
-// so it is measured on every kRaptShareStride-th candidate (a query per
-// candidate would cost RAPT about 9 % of its time).
+// so it is measured on every kRaptShareStride-th candidate: a query per
+// candidate would add a kd-tree walk per deposit to every step of RAPT for
+// a statistic a sample estimates as well (notes/speed.md, "Chain step").
 void MetropolisShooter::count_candidate(const ChainPath& p, const PassView& view) {
   if (method_ == PhotonShooting::ours) {
     ++record_.candidates;

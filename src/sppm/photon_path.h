@@ -12,8 +12,8 @@
 //
 // Deposit rule: a photon is stored at EVERY diffuse surface it reaches, the
 // first hit included (direct light is carried by photons, so the eye pass
-// adds only emission). The visibility U(p) of the next issue uses the same
-// deposits.
+// adds only emission). The visibility U(p) (sppm/path_targets.h) uses the
+// same deposits.
 //
 // Shading normals (notes/equations.md, "Shading normals: the adjoint
 // correction"): at every scattering the flux is multiplied by Veach's

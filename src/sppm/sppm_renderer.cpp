@@ -147,7 +147,8 @@ void SppmRenderer::update_statistics(FluxSum sum, double flux_scale) {
     return j >= 0 ? sums_.phi[size_t(j)] * flux_scale : Rgb();
   };
   // The guard's sums of every pixel added up: a finite total clears the
-  // whole iteration (a call per pixel was most of the loop's time); else
+  // whole iteration (a call per pixel cost more than the updates it
+  // guarded: notes/speed.md, "UPS overhead"); else
   // the first pixel that fails its own test ends the run, as if tested
   // right after its update (no pixel's update reads another's numbers).
   double all = 0;
@@ -167,8 +168,8 @@ void SppmRenderer::update_statistics(FluxSum sum, double flux_scale) {
 // No render writes a non-finite pixel: the first stage that makes one ends
 // the run (exit 1), naming the pixel and the stage.
 const char* non_finite_stage(const Rgb& emission, const Rgb& phi, const SppmPixelStats& s) {
-  // The sum first: statistics 0.229 to 0.204 ms per UPS iteration (Door
-  // 160x120, 7 interleaved runs).
+  // The sum first: one test clears a pixel whose numbers are all finite,
+  // the common case (notes/speed.md, "UPS overhead").
   if (std::isfinite(sum_of_guarded(emission, phi, s))) return nullptr;
   const Rgb& tu = s.tau_uniform;
   const Rgb& tc = s.tau_chain;

@@ -45,7 +45,7 @@ done
 echo "== a chain step in UPS paths, and UPS's per-iteration overhead (160x120; issue 13 parts 2 and 3)"
 "$build/bench_sppm" scenes/door.gltf 160 120 12500 4 ours
 "$build/bench_sppm" scenes/darkroom.gltf 160 120 6250 4 ours
-echo "   the same over 20 chain passes (the first chain pass costs about 4 ms more: notes/design.md)"
+echo "   the same over 20 chain passes (the first chain pass costs about 4 ms more: notes/speed.md, \"M(p) grid\")"
 "$build/bench_sppm" scenes/door.gltf 160 120 12500 20 ours
 "$build/bench_sppm" scenes/darkroom.gltf 160 120 6250 20 ours
 "$build/bench_sppm" scenes/door.gltf 160 120 12500 10 ups
