@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
   // and exits 1, instead of killing the process mid-file.
   std::signal(SIGXFSZ, SIG_IGN);
   // A closed pipe on stdout or stderr then fails the write (EPIPE): the
-  // messages are lost, never the render or its files (issue 26, defect 3).
+  // messages are lost, never the render or its files.
   std::signal(SIGPIPE, SIG_IGN);
   ps::remove_temporaries_on_fatal_signals();
   std::vector<std::string> words(argv + 1, argv + argc);

@@ -66,8 +66,7 @@ void check_writable(const Image& image) {
 // errors there; the AtomicFile remembers them and commit() reports them.
 // That destructor asks for the position outside its try: tellp() must not
 // throw, or a write that failed in writePixels (a file past stdio's 4 KB
-// buffer on a full disk) ends the program in std::terminate (issue 26,
-// defect 2). Its failure, too, is the AtomicFile's to report.
+// buffer on a full disk) ends the program in std::terminate. Its failure, too, is the AtomicFile's to report.
 class AtomicExrStream : public Imf::OStream {
  public:
   explicit AtomicExrStream(AtomicFile& file) : Imf::OStream(file.target().c_str()), file_(file) {}

@@ -10,7 +10,7 @@
 // removes it (util/fatal_signals.h). Missing directories of the target are
 // made when the file is opened. A target that exists must be a regular file
 // that is not write-protected (no write permission bit, or not writable by
-// this process): it is never replaced, the policy of issue 26, defect 13. A
+// this process): it is never replaced (notes/formats.md, "Outputs"). A
 // replaced target keeps its permission bits; a new one gets 0666 less the
 // umask, as fopen would give it.
 #pragma once

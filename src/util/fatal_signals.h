@@ -1,5 +1,5 @@
-// Signals that end the process leave no temporary file behind (issue 26,
-// defect 11; notes/formats.md, "Outputs"). Every signal a process may catch
+// Signals that end the process leave no temporary file behind
+// (notes/formats.md, "Outputs"). Every signal a process may catch
 // whose default action ends it (SIGHUP, SIGINT, SIGQUIT, SIGTERM, SIGUSR1,
 // SIGALRM, the real-time signals, SIGSEGV, ...) first removes the
 // temporaries of util/atomic_file.h that exist at that moment, then ends the

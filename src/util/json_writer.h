@@ -44,7 +44,7 @@ class JsonObject {
   // A JSON string (RFC 8259, section 7) of the bytes of `s`: quote,
   // backslash and control characters escaped; each byte that does not
   // belong to a UTF-8 character (a Linux path may hold any bytes) is
-  // U+FFFD, so the file is always UTF-8 (section 8.1; issue 26, defect 15).
+  // U+FFFD, so the file is always UTF-8 (section 8.1).
   static std::string quote(const std::string& s) {
     std::string out = "\"";
     for (size_t i = 0; i < s.size();) {

@@ -13,7 +13,7 @@ constexpr size_t kMaxMessageChars = 200;
 // The longest word (a run without spaces: a path, a URI) a message keeps
 // whole; a longer one keeps its first kWordHeadChars and its last
 // characters (a path's file name), "..." between them. So a long path
-// never pushes the problem out of a message (issue 26, defect 21).
+// never pushes the problem out of a message.
 constexpr size_t kMaxWordChars = 160;
 constexpr size_t kWordHeadChars = 40;
 
