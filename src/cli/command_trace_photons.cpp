@@ -4,7 +4,9 @@
 // paths"), so faster implementations can check their photon tracing
 // against this one. With --write-u N, IN.u is written first, with the
 // vectors of the first N paths of UPS pass --pass of --seed (the same
-// generator the pass draws from, sppm/uniform_photon_pass.h).
+// generator the pass draws from, sppm/uniform_photon_pass.h). --stats
+// FILE.json counts which branch every event took (notes/formats.md,
+// "Photon path branches").
 #include <cstdio>
 #include <type_traits>
 
@@ -15,7 +17,9 @@
 #include "scene/gltf_reader.h"
 #include "sppm/photon_path.h"
 #include "sppm/uniform_photon_pass.h"
+#include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/json_writer.h"
 #include "util/timer.h"
 
 namespace ps {
@@ -57,6 +61,7 @@ int run_trace_photons(const Args& args) {
     throw InputError("--seed and --pass choose the UPS pass of --write-u; without it they would be ignored");
 
   std::vector<NamedPath> outputs = {{"the photons file", out_path}};
+  if (args.has(option::stats)) outputs.push_back({"--stats", args.text(option::stats)});
   std::vector<NamedPath> inputs = {{"the scene", scene_path}};
   (write_u > 0 ? outputs : inputs).push_back({"the primary-sample file", u_path});
   check_outputs(inputs, outputs);
@@ -85,9 +90,16 @@ int run_trace_photons(const Args& args) {
   out.paths = samples.paths;
   uint64_t rays = 0;
   PhotonPath path;
+  // --stats: every event's branch counted (the same paths, bit for bit).
+  PhotonPathCounters counters;
+  PhotonPathCounters* counting = args.has(option::stats) ? &counters : nullptr;
   Timer timer;
   for (uint64_t k = 0; k < samples.paths; ++k) {
-    trace_photon_path(ctx, samples.u.data() + k * samples.dimension, max_depth, &path);
+    const Real* u = samples.u.data() + k * samples.dimension;
+    if (counting)
+      trace_photon_path(ctx, u, max_depth, &path, counting);
+    else
+      trace_photon_path(ctx, u, max_depth, &path);
     rays += uint64_t(path.segments);
     for (const PhotonDeposit& d : path.deposits) out.deposits.push_back(to_record(k, d));
   }
@@ -95,6 +107,15 @@ int run_trace_photons(const Args& args) {
   write_photon_deposits(out_path, out);
   std::printf("paths: %llu\ndeposits: %zu\nrays: %llu\ntrace_seconds: %.6f\n", (unsigned long long)out.paths,
               out.deposits.size(), (unsigned long long)rays, seconds);
+  if (counting) {
+    JsonObject branches;
+    for (size_t b = 0; b < kPhotonBranches; ++b) branches.add(kPhotonBranchNames[b], counters.branch[b]);
+    JsonObject o;
+    o.add("paths", out.paths).add("deposits", uint64_t(out.deposits.size())).add("rays", rays)
+        .add("max_depth", max_depth).add("triangles", uint64_t(scene.triangles.size()))
+        .add("trace_seconds", seconds).add("branches", branches);
+    write_file_atomically(args.text(option::stats), o.str() + "\n");
+  }
   return 0;
 }
 

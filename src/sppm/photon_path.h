@@ -23,6 +23,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -80,5 +81,53 @@ void trace_photon_path(const RenderContext& ctx, PrimarySampleSource& u, int max
 
 // The same with all photon_path_dimension(max_depth) numbers in an array.
 void trace_photon_path(const RenderContext& ctx, const Real* u, int max_depth, PhotonPath* path);
+
+// The branches a photon path's events take, counted by the counting trace
+// below (trace-photons --stats; notes/formats.md, "Photon path branches",
+// says what each one is). Every path ends in exactly one of escaped,
+// depth_reached, diffuse_below_shading_horizon, scatter_failed and
+// roulette_ended.
+enum class PhotonBranch : int {
+  emitted_front, emitted_back,
+  escaped,
+  deposited_front, deposited_back, deposited_on_emitter,
+  deposited_shading_one, deposited_shading_between, deposited_shading_zero,
+  depth_reached,
+  diffuse_front, diffuse_back, diffuse_flat, diffuse_smooth, diffuse_below_shading_horizon,
+  mirror_front, mirror_back, mirror_flat, mirror_about_ns, mirror_below_shading_horizon, mirror_redone_about_ng,
+  glass_entering, glass_leaving, glass_reflected, glass_refracted, glass_total_internal_reflection,
+  glass_flat, glass_about_ns, glass_below_shading_horizon, glass_redone_about_ng,
+  scatter_failed,
+  roulette_survived, roulette_ended, roulette_q_one, roulette_ended_q_zero, roulette_ended_u_equal_q,
+  count
+};
+inline constexpr size_t kPhotonBranches = size_t(PhotonBranch::count);
+// The names --stats writes, in the enum's order.
+inline constexpr std::array<const char*, kPhotonBranches> kPhotonBranchNames = {
+    "emitted_front", "emitted_back",
+    "escaped",
+    "deposited_front", "deposited_back", "deposited_on_emitter",
+    "deposited_shading_one", "deposited_shading_between", "deposited_shading_zero",
+    "depth_reached",
+    "diffuse_front", "diffuse_back", "diffuse_flat", "diffuse_smooth", "diffuse_below_shading_horizon",
+    "mirror_front", "mirror_back", "mirror_flat", "mirror_about_ns", "mirror_below_shading_horizon",
+    "mirror_redone_about_ng",
+    "glass_entering", "glass_leaving", "glass_reflected", "glass_refracted", "glass_total_internal_reflection",
+    "glass_flat", "glass_about_ns", "glass_below_shading_horizon", "glass_redone_about_ng",
+    "scatter_failed",
+    "roulette_survived", "roulette_ended", "roulette_q_one", "roulette_ended_q_zero", "roulette_ended_u_equal_q"};
+
+struct PhotonPathCounters {
+  uint64_t paths = 0;
+  std::array<uint64_t, kPhotonBranches> branch{};
+  uint64_t operator[](PhotonBranch b) const { return branch[size_t(b)]; }
+  void add(PhotonBranch b) { ++branch[size_t(b)]; }
+};
+
+// The same trace, the same path bit for bit, with every event's branch
+// added to *counters. The renderer never calls it: its traces above are
+// compiled without the counting (one body, sppm/photon_path.cpp).
+void trace_photon_path(const RenderContext& ctx, const Real* u, int max_depth, PhotonPath* path,
+                       PhotonPathCounters* counters);
 
 }  // namespace ps

@@ -166,7 +166,7 @@ inline constexpr Option out = text_option("--out", "FILE.exr", "out/render.exr",
                                           "output EXR; the PNG preview lands beside it");
 inline constexpr Option exposure = real_option("--exposure", "STOPS", 0, -64, 64, kEveryMethod,
                                                "exposure of the PNG preview, in stops");
-inline constexpr Option stats = text_option("--stats", "FILE.json", "", kEveryMethod, "render trace-rays",
+inline constexpr Option stats = text_option("--stats", "FILE.json", "", kEveryMethod, "render trace-rays trace-photons",
                                             "write counters and timings as JSON (render: and every option the method reads)");
 inline constexpr Option quiet = flag_option("--quiet", kTracingMethods, "no progress line on stderr");
 inline constexpr Option diff = text_option("--diff", "FILE.exr", "", kEveryMethod, "compare",
