@@ -37,6 +37,12 @@ target_link_libraries(photonshoot PRIVATE photonshoot_core)
 add_executable(generate_scenes scenes/generate_scenes.cpp)
 target_link_libraries(generate_scenes PRIVATE photonshoot_core)
 
+# The conformance set's generator (notes/formats.md, "Conformance set"):
+# writes tests/data/conformance/*.gltf (make conformance).
+add_executable(generate_conformance tests/conformance/generate_conformance.cpp)
+target_include_directories(generate_conformance PRIVATE ${CMAKE_SOURCE_DIR}/scenes)
+target_link_libraries(generate_conformance PRIVATE photonshoot_core)
+
 # Tests: one GoogleTest binary per tests/test_*.cpp, each test a ctest entry.
 enable_testing()
 include(GoogleTest)
@@ -49,11 +55,13 @@ foreach(test_source ${PHOTONSHOOT_TESTS})
     PHOTONSHOOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     PHOTONSHOOT_BINARY="$<TARGET_FILE:photonshoot>"
     GENERATE_SCENES_BINARY="$<TARGET_FILE:generate_scenes>")
-  add_dependencies(${test_name} photonshoot generate_scenes)
+  add_dependencies(${test_name} photonshoot generate_scenes generate_conformance pixel_hash)
   target_compile_definitions(${test_name} PRIVATE PHOTONSHOOT_TEST_DATA_DIR="${CMAKE_BINARY_DIR}/test-data")
   set(fixture "")
   if(test_name STREQUAL "test_sppm_cornell" OR test_name STREQUAL "test_metropolis_methods")
     set(fixture FIXTURES_REQUIRED cornell_reference)
+  elseif(test_name STREQUAL "test_conformance")
+    set(fixture FIXTURES_REQUIRED conformance_runs)
   endif()
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS ${test_name} ${fixture})
 endforeach()
@@ -79,6 +87,17 @@ add_test(NAME StandaloneCheck COMMAND bash ${CMAKE_SOURCE_DIR}/tests/standalone_
 # (tests/golden/, notes/formats.md "Golden runs"; make golden rewrites them).
 add_test(NAME GoldenRuns COMMAND bash ${CMAKE_SOURCE_DIR}/tests/golden/check_golden.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(GoldenRuns PROPERTIES TIMEOUT 300)
+
+# The conformance set (tests/conformance/, notes/formats.md "Conformance
+# set"): its runs into test-data/conformance, their hashes against the
+# committed ones (make conformance rewrites them), and test_conformance's
+# coverage of every branch, read from the same runs.
+add_test(NAME ConformanceRuns
+  COMMAND bash ${CMAKE_SOURCE_DIR}/tests/conformance/run_conformance.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/test-data/conformance)
+set_tests_properties(ConformanceRuns PROPERTIES FIXTURES_SETUP conformance_runs TIMEOUT 120)
+add_test(NAME ConformanceHashes
+  COMMAND bash ${CMAKE_SOURCE_DIR}/tests/conformance/check_conformance.sh ${CMAKE_BINARY_DIR}/test-data/conformance)
+set_tests_properties(ConformanceHashes PROPERTIES FIXTURES_REQUIRED conformance_runs)
 
 # Tools for the tests' scripts (tests/pixel_hashes.sh, tests/golden/): never run by ctest.
 add_executable(pixel_hash tests/tools/pixel_hash.cpp)

@@ -8,6 +8,9 @@
 #   make scenes  regenerate scenes/*.gltf from scenes/generate_scenes.cpp
 #   make golden  rerun the golden runs, rewrite tests/golden/golden.expected
 #                (their files in $(OUT)/golden/; notes/formats.md, "Golden runs")
+#   make conformance  rewrite the conformance set: tests/data/conformance/*.gltf
+#                and the hashes of its runs (their files in $(OUT)/conformance/;
+#                notes/formats.md, "Conformance set")
 
 BUILD     ?= build
 ASAN      ?= build-asan
@@ -16,7 +19,7 @@ OUT       ?= out
 PACKAGES  := g++ make cmake pkg-config libtinygltf-dev libopenexr-dev libgtest-dev libstb-dev
 BIN       := $(BUILD)/photonshoot
 
-.PHONY: all deps build run test asan asan-inputs bench scenes golden clean
+.PHONY: all deps build run test asan asan-inputs bench scenes golden conformance clean
 
 all: build
 
@@ -76,6 +79,13 @@ golden: build
 	bash tests/golden/make_golden.sh $(BUILD) $(OUT)/golden > tests/golden/golden.expected.tmp
 	mv tests/golden/golden.expected.tmp tests/golden/golden.expected
 	@echo "make golden: $$(wc -l < tests/golden/golden.expected) stage outputs hashed into tests/golden/golden.expected"
+
+# A change that moves a conformance hash says why in its commit message.
+conformance: build
+	$(BUILD)/generate_conformance tests/data/conformance
+	bash tests/conformance/run_conformance.sh $(BUILD) $(OUT)/conformance
+	cp $(OUT)/conformance/hashes.txt tests/data/conformance/conformance.expected
+	@echo "make conformance: $$(wc -l < tests/data/conformance/conformance.expected) outputs hashed into tests/data/conformance/conformance.expected"
 
 clean:
 	rm -rf $(BUILD) $(ASAN)

@@ -258,6 +258,44 @@ TEST(TracePhotons, OutputIsDeterministic) {
   EXPECT_NE(file_bytes(dir + "/d.photons"), a);  // --pass chooses the stream
 }
 
+// --stats counts the branches with the counting trace, which must leave
+// every deposit as it is: the .photons file with --stats is the one
+// without, byte for byte, on a scene whose paths take the glass
+// fallbacks; the JSON names every counter of notes/formats.md ("Photon
+// path branches") in order, and its totals add up to the paths and
+// deposits printed.
+TEST(TracePhotons, StatsCountTheBranchesAndLeaveTheDepositsAsTheyAre) {
+  const std::string dir = scratch_dir("trace_photons_stats");
+  const std::string scene = source_path("tests/data/conformance/smooth_glass.gltf");
+  testing::CliResult plain = run_cli("trace-photons " + scene + " " + dir + "/a.u " + dir +
+                                     "/plain.photons --write-u 3000 --seed 2 --pass 1");
+  ASSERT_EQ(plain.status, 0) << plain.output;
+  testing::CliResult counted =
+      run_cli("trace-photons " + scene + " " + dir + "/a.u " + dir + "/counted.photons --stats " + dir + "/s.json");
+  ASSERT_EQ(counted.status, 0) << counted.output;
+  EXPECT_EQ(file_bytes(dir + "/counted.photons"), file_bytes(dir + "/plain.photons"));
+  const std::string json = testing::read_file_bytes(dir + "/s.json");
+  EXPECT_EQ(json_number(json, "paths"), "3000");
+  EXPECT_EQ(json_number(json, "deposits"), printed(plain.output, "deposits"));
+  EXPECT_EQ(json_number(json, "rays"), printed(plain.output, "rays"));
+  size_t at = 0;
+  uint64_t emitted = 0, glass = 0;
+  for (size_t b = 0; b < kPhotonBranches; ++b) {
+    const size_t next = json.find(std::string("\"") + kPhotonBranchNames[b] + "\":", at);
+    ASSERT_NE(next, std::string::npos) << kPhotonBranchNames[b] << " missing or out of order";
+    at = next;
+    const uint64_t n = std::stoull(json_number(json, kPhotonBranchNames[b]));
+    if (PhotonBranch(b) == PhotonBranch::emitted_front || PhotonBranch(b) == PhotonBranch::emitted_back) emitted += n;
+    if (PhotonBranch(b) == PhotonBranch::glass_redone_about_ng || PhotonBranch(b) == PhotonBranch::glass_below_shading_horizon)
+      glass += n;
+  }
+  EXPECT_EQ(emitted, 3000u);
+  EXPECT_GT(glass, 0u);  // the counting trace met the fallbacks it must not change
+  const std::string notes = testing::read_file_bytes(source_path("notes/formats.md"));
+  for (const char* name : kPhotonBranchNames)
+    EXPECT_NE(notes.find(std::string("`") + name + "`"), std::string::npos) << name << " is not in notes/formats.md";
+}
+
 // Bad .u files: each refused by trace-photons with exit 2 and one line
 // naming the file and the problem.
 TEST(TracePhotons, RefusesBadPrimarySampleFiles) {
