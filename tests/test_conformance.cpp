@@ -297,8 +297,11 @@ TEST(Conformance, EachSceneReachesTheBranchesItIsBuiltFor) {
 // The counters add up as notes/formats.md says, in every scene.
 TEST(Conformance, PhotonBranchCountersAddUp) {
   using B = PhotonBranch;
-  for (const std::string& name : listed_scenes()) {
-    JsonValue trace = read_json(kRuns + "/" + name + "/trace.json");
+  std::vector<std::string> runs;
+  for (const std::string& name : listed_scenes()) runs.push_back(name + "/trace.json");
+  runs.push_back("roulette/edge.json");
+  for (const std::string& name : runs) {
+    JsonValue trace = read_json(kRuns + "/" + name);
     const JsonValue* j = json_member(trace, "branches");
     ASSERT_TRUE(j) << name;
     auto n = [&](B b) { return json_count(*j, kPhotonBranchNames[size_t(b)]); };

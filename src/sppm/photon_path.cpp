@@ -76,9 +76,9 @@ void count_deposit(const Material& m, const Hit& hit, const PhotonDeposit& d, Ph
                                                                      : B::deposited_shading_between);
 }
 
-void count_roulette(double u, double q, PhotonPathCounters* c) {
+void count_roulette(bool survived, double u, double q, PhotonPathCounters* c) {
   if (q == 1) c->add(B::roulette_q_one);
-  if (u < q) {
+  if (survived) {
     c->add(B::roulette_survived);
     return;
   }
@@ -153,8 +153,9 @@ void trace(const RenderContext& ctx, PrimarySampleSource& numbers, int max_depth
     // photons keep their flux and the estimate stays unbiased.
     Rgb next = flux * bs.weight;
     double q = flux.max() > 0 ? std::min(1.0, next.max() / flux.max()) : 0.0;
-    if constexpr (kCounting) count_roulette(double(v[3]), q, counters);
-    if (!(double(v[3]) < q)) return;
+    const bool survived = double(v[3]) < q;
+    if constexpr (kCounting) count_roulette(survived, double(v[3]), q, counters);
+    if (!survived) return;
     flux = next / q;
     spawn_ray(hit, bs.wi, &ray);
   }
