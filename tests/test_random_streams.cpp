@@ -10,6 +10,7 @@
 #include "cornell_fixture.h"
 #include "math/rng.h"
 #include "metropolis/mutation.h"
+#include "metropolis/mutation_adaptation.h"
 #include "render/bsdf.h"
 #include "render/pt/path_tracer.h"
 #include "sppm/eye_pass.h"
@@ -174,14 +175,15 @@ struct MadeWhenRead final : PrimarySampleSource {
   Rng& rng;
   const std::vector<Real>* state;  // null: a uniform candidate
   size_t prefix;
+  double d;  // the mutation size
   std::vector<Real> u;
-  explicit MadeWhenRead(Rng& r, const std::vector<Real>* s = nullptr, size_t p = 0) : rng(r), state(s), prefix(p) {}
+  explicit MadeWhenRead(Rng& r, const std::vector<Real>* s = nullptr, size_t p = 0, double size = kInitialMutationSize)
+      : rng(r), state(s), prefix(p), d(size) {}
   const Real* block(int first, int count) override {
     while (u.size() < size_t(first + count)) {
       Real v;
       const size_t j = u.size();
-      mutate_prefix_and_resample_rest(rng, kInitialMutationSize, state ? state->data() + j : nullptr, &v,
-                                      j < prefix ? 1 : 0, 1);
+      mutate_prefix_and_resample_rest(rng, d, state ? state->data() + j : nullptr, &v, j < prefix ? 1 : 0, 1);
       u.push_back(v);
     }
     return u.data() + first;
@@ -240,6 +242,74 @@ TEST(RandomStreams, ChainStartsFromTheFirstVisibleVectorOfTheDocumentedChainStre
   for (size_t j = 0; j < pass.M.size(); ++j) {
     EXPECT_EQ(pass.M[j], rebuilt.M[j]) << j;
     EXPECT_EQ(pass.phi[j].g, rebuilt.phi[j].g) << j;
+    counted += pass.M[j];
+  }
+  EXPECT_GT(counted, 0);
+}
+
+// A whole chain pass rebuilt from the notes, step by step: after the first
+// state, each step draws its uniform companion y (one uniform() per number
+// its trace reads); a visible y becomes the state (--exchange paper, no
+// draw); else the state is mutated, number j made when the proposal's
+// trace first reads it, in index order: below the state's prefix (the
+// numbers its own trace read) the state's u[j] moved with the current size
+// d, from the prefix on **a fresh uniform()**; then one U for the
+// acceptance, and d adapts (MutationAdaptation). Every step records the
+// state. The pass's sums must be the rebuilt ones bit for bit, over
+// hundreds of steps of which many proposals read past their state's
+// prefix. (Issue 24, part 5: the end-to-end half of
+// ReplicaExchangeChain.MutationDrawsTheNumbersAfterThePrefixFresh.)
+TEST(RandomStreams, ChainPassIsTheDocumentedStreamStepByStep) {
+  const RenderContext& ctx = cornell().ctx;
+  const Real radius(0.01);
+  const Gather g(ctx, radius);
+  const int max_depth = 16, steps = 400;
+  MetropolisSettings settings;
+  settings.exchange = ExchangeRule::paper;
+  MetropolisShooter shooter(ctx, PhotonShooting::rapt, settings, max_depth, 7);
+  PhotonSums pass, rebuilt;
+  pass.reset(g.eye.hit_points.size());
+  rebuilt.reset(g.eye.hit_points.size());
+  shooter.run_pass(1, steps, g.eye.hit_points, std::vector<Real>(g.eye.hit_points.size(), radius), g.tree, radius,
+                   &pass);
+
+  Rng rng(mix_seed(7, ascii_tag("chain")), 0);
+  PhotonPath path;
+  auto trace = [&](MadeWhenRead& numbers) {
+    trace_photon_path(ctx, numbers, max_depth, &path);
+    return visible_under_gather_radii(path, g.eye.hit_points, g.tree);
+  };
+  MadeWhenRead first(rng);
+  do first.u.clear();
+  while (!trace(first));
+  std::vector<Real> state = first.u;
+  MutationAdaptation adaptation;
+  int past_prefix = 0, mutations = 0;
+  for (int k = 0; k < steps; ++k) {
+    MadeWhenRead y(rng);
+    if (trace(y)) {
+      state = y.u;
+    } else {
+      MadeWhenRead proposal(rng, &state, state.size(), adaptation.d());
+      const bool visible = trace(proposal);
+      rng.uniform_double();  // the acceptance test: RAPT's F is 0 or 1, so it decides nothing
+      adaptation.record(visible);
+      ++mutations;
+      past_prefix += proposal.u.size() > state.size();
+      if (visible) state = proposal.u;
+    }
+    MadeWhenRead replay(rng);
+    replay.u = state;
+    trace_photon_path(ctx, replay, max_depth, &path);
+    ASSERT_EQ(replay.u.size(), state.size()) << "step " << k;  // the state's trace read only its own numbers
+    record_photon_path(path, 1.0, g.eye.hit_points, g.tree, ctx.scene, &rebuilt);
+  }
+  EXPECT_EQ(shooter.counters().mutations, uint64_t(mutations));
+  EXPECT_GE(past_prefix, 50);  // proposals that read fresh numbers past their state's prefix
+  double counted = 0;
+  for (size_t j = 0; j < pass.M.size(); ++j) {
+    EXPECT_EQ(pass.M[j], rebuilt.M[j]) << j;
+    EXPECT_EQ(pass.phi[j].r, rebuilt.phi[j].r) << j;
     counted += pass.M[j];
   }
   EXPECT_GT(counted, 0);
