@@ -179,8 +179,9 @@ void count_eye_paths(const std::string& name, const Scene& scene, const std::vec
       ++c->other[size_t(direct ? Other::eye_emitter_direct : Other::eye_emitter_through_specular)];
     // eye_mirrors' reflectance is (0.75, 0.5, 0.25): without roulette
     // beta = (0.75^n, ...); each q is beta's red channel (below 0.95), so a
-    // survivor's red channel is exactly 1.
-    if (name == "eye_mirrors" && !direct && h.beta.r == 1) ++c->other[size_t(Other::eye_roulette_survived)];
+    // survivor's red channel is q x (1/q), 1 to rounding.
+    if (name == "eye_mirrors" && !direct && std::abs(h.beta.r - 1) < 1e-12)
+      ++c->other[size_t(Other::eye_roulette_survived)];
   }
   // The corridor is closed: an eye path leaves no hit point only when its
   // roulette ended it (or max-depth did, after 16 reflections).

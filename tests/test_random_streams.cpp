@@ -166,6 +166,18 @@ TEST(RandomStreams, UniformPassPathsTakeConsecutiveVectorsOfTheDocumentedPassStr
   EXPECT_GT(counted, 0);  // the comparison saw photons
 }
 
+// A chain pass's sums against the ones rebuilt from the notes, hit point by
+// hit point and bit for bit; returns the photons counted.
+double expect_same_sums(const PhotonSums& pass, const PhotonSums& rebuilt) {
+  double counted = 0;
+  for (size_t j = 0; j < pass.M.size(); ++j) {
+    EXPECT_EQ(pass.M[j], rebuilt.M[j]) << j;
+    EXPECT_TRUE(pass.phi[j] == rebuilt.phi[j]) << j;
+    counted += pass.M[j];
+  }
+  return counted;
+}
+
 // The chain's numbers as its trace reads them (metropolis/
 // candidate_numbers.h), rebuilt from the notes: number j is made when the
 // trace first asks for it, in index order; below the state's prefix the
@@ -238,13 +250,7 @@ TEST(RandomStreams, ChainStartsFromTheFirstVisibleVectorOfTheDocumentedChainStre
   trace_photon_path(ctx, replay, max_depth, &path);
   ASSERT_EQ(replay.u.size(), state->size());  // the state's trace read only its own numbers
   record_photon_path(path, 1.0, g.eye.hit_points, g.tree, ctx.scene, &rebuilt);
-  double counted = 0;
-  for (size_t j = 0; j < pass.M.size(); ++j) {
-    EXPECT_EQ(pass.M[j], rebuilt.M[j]) << j;
-    EXPECT_EQ(pass.phi[j].g, rebuilt.phi[j].g) << j;
-    counted += pass.M[j];
-  }
-  EXPECT_GT(counted, 0);
+  EXPECT_GT(expect_same_sums(pass, rebuilt), 0);
 }
 
 // A whole chain pass rebuilt from the notes, step by step: after the first
@@ -306,13 +312,7 @@ TEST(RandomStreams, ChainPassIsTheDocumentedStreamStepByStep) {
   }
   EXPECT_EQ(shooter.counters().mutations, uint64_t(mutations));
   EXPECT_GE(past_prefix, 50);  // proposals that read fresh numbers past their state's prefix
-  double counted = 0;
-  for (size_t j = 0; j < pass.M.size(); ++j) {
-    EXPECT_EQ(pass.M[j], rebuilt.M[j]) << j;
-    EXPECT_EQ(pass.phi[j].r, rebuilt.phi[j].r) << j;
-    counted += pass.M[j];
-  }
-  EXPECT_GT(counted, 0);
+  EXPECT_GT(expect_same_sums(pass, rebuilt), 0);
 }
 
 }  // namespace

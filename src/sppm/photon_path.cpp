@@ -137,17 +137,18 @@ void trace(const RenderContext& ctx, PrimarySampleSource& numbers, int max_depth
 
     const Real* v = numbers.block(5 + 4 * k, 4);
     BsdfSample bs;
-    bool sampled;
     if (!ctx.photon_adjoint_correction && !m.is_specular()) {
       // Test-only: the photon scattered as an eye path would be (render_context.h).
-      sampled = sample_bsdf(m, hit.ng, ns, wo, v[0], v[1], v[2], TransportMode::Radiance, &bs);
+      const bool sampled = sample_bsdf(m, hit.ng, ns, wo, v[0], v[1], v[2], TransportMode::Radiance, &bs);
+      if constexpr (kCounting) count_scattering(m, hit.ng, ns, wo, sampled, bs, counters);
+      if (!sampled) return;
     } else {
-      sampled = sample_bsdf(m, hit.ng, ns, wo, v[0], v[1], v[2], TransportMode::Importance, &bs);
+      const bool sampled = sample_bsdf(m, hit.ng, ns, wo, v[0], v[1], v[2], TransportMode::Importance, &bs);
+      if constexpr (kCounting) count_scattering(m, hit.ng, ns, wo, sampled, bs, counters);
+      if (!sampled) return;
       // Veach's adjoint correction (notes/equations.md), about the normals the event used.
-      if (sampled) bs.weight *= adjoint_shading_correction(wo, bs.wi, bs.ns, hit.ng);
+      bs.weight *= adjoint_shading_correction(wo, bs.wi, bs.ns, hit.ng);
     }
-    if constexpr (kCounting) count_scattering(m, hit.ng, ns, wo, sampled, bs, counters);
-    if (!sampled) return;
     // Russian roulette with its own number: survive with the ratio of the
     // new flux to the old (the albedo for a grey surface), so surviving
     // photons keep their flux and the estimate stays unbiased.

@@ -19,6 +19,7 @@
 #include "gltf_writer.h"
 #include "io/photon_paths.h"
 #include "mesh_builder.h"
+#include "scene/material.h"
 #include "sppm/photon_path.h"
 #include "sppm/uniform_photon_pass.h"
 #include "util/error.h"
@@ -101,32 +102,20 @@ tinygltf::Model back_faces() {
   return model;
 }
 
-// smooth_diffuse: a coarse smooth-shaded diffuse ball (80 facets, normals
-// from the centre) under a lamp: its deposits have shading ratios other
-// than 1, some 0 (below the shading horizon near the terminator), and
-// photons absorbed there; the camera sees the ball.
-tinygltf::Model smooth_diffuse() {
+// smooth_diffuse, smooth_glass, smooth_mirror: an icosahedron (20 facets,
+// normals from the centre, up to 37 degrees off their facets) of diffuse,
+// glass or mirror in a room, lit by a lamp beside it. Grazing arrivals near
+// the facet edges give the diffuse ball shading ratios other than 1 and 0
+// (photons below the shading horizon, absorbed there), and the glass and
+// mirror balls both fallbacks about n_g; the camera sees the ball.
+tinygltf::Model smooth_ball(MaterialKind kind) {
   tinygltf::Model model = new_model();
-  int floor = add_diffuse_material(model, "room", Rgb(0.75));
-  int ball = add_diffuse_material(model, "ball", Rgb(0.75));
+  int room = add_diffuse_material(model, "room", Rgb(0.75));
+  int ball = kind == MaterialKind::Glass    ? add_glass_material(model, "glass", 1.5)
+             : kind == MaterialKind::Mirror ? add_mirror_material(model, "mirror", Rgb(0.75))
+                                            : add_diffuse_material(model, "ball", Rgb(0.75));
   int lamp = add_emitter_material(model, "lamp", Rgb(10.0));
-  add_piece(model, "room", floor, [](TriangleMesh& m) { add_box(m, Vec3(-1, 0, -1), Vec3(Real(1.5), 2, 3), false); });
-  add_ball(model, "ball", ball, 0.8, 0, Vec3(0, Real(0.801), 0));
-  add_side_lamp(model, lamp, Real(1.45), Real(0.8), Real(0.5));
-  add_camera_node(model, "camera", {0.0, 0.9, 2.8}, yaw_pitch_rotation(0.0, -3.0), 45.0, kSquare);
-  return model;
-}
-
-// smooth_glass and smooth_mirror: an icosahedron (20 facets, normals from
-// the centre, up to 37 degrees off their facets) of glass or mirror under
-// a lamp beside it: grazing arrivals near the facet edges take both
-// fallbacks about n_g.
-tinygltf::Model smooth_specular(bool glass) {
-  tinygltf::Model model = new_model();
-  int floor = add_diffuse_material(model, "room", Rgb(0.75));
-  int ball = glass ? add_glass_material(model, "glass", 1.5) : add_mirror_material(model, "mirror", Rgb(0.75));
-  int lamp = add_emitter_material(model, "lamp", Rgb(10.0));
-  add_piece(model, "room", floor, [](TriangleMesh& m) { add_box(m, Vec3(-1, 0, -1), Vec3(Real(1.5), 2, 3), false); });
+  add_piece(model, "room", room, [](TriangleMesh& m) { add_box(m, Vec3(-1, 0, -1), Vec3(Real(1.5), 2, 3), false); });
   add_ball(model, "ball", ball, 0.8, 0, Vec3(0, Real(0.801), 0));
   add_side_lamp(model, lamp, Real(1.45), Real(0.8), Real(0.5));
   add_camera_node(model, "camera", {0.0, 0.9, 2.8}, yaw_pitch_rotation(0.0, -3.0), 45.0, kSquare);
@@ -286,9 +275,9 @@ int main(int argc, char** argv) {
     }
     const std::string dir = argv[1];
     ps::write_scene(ps::back_faces(), dir, "back_faces");
-    ps::write_scene(ps::smooth_diffuse(), dir, "smooth_diffuse");
-    ps::write_scene(ps::smooth_specular(true), dir, "smooth_glass");
-    ps::write_scene(ps::smooth_specular(false), dir, "smooth_mirror");
+    ps::write_scene(ps::smooth_ball(ps::MaterialKind::Diffuse), dir, "smooth_diffuse");
+    ps::write_scene(ps::smooth_ball(ps::MaterialKind::Glass), dir, "smooth_glass");
+    ps::write_scene(ps::smooth_ball(ps::MaterialKind::Mirror), dir, "smooth_mirror");
     ps::write_scene(ps::double_sided_emitter(), dir, "double_sided_emitter");
     ps::write_scene(ps::closed_room("white, albedo 1", ps::Rgb(1.0)), dir, "max_depth");
     ps::write_scene(ps::closed_room("grey, albedo 0.5", ps::Rgb(0.5)), dir, "roulette");
