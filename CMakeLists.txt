@@ -72,6 +72,17 @@ add_test(NAME IncludeOrder COMMAND bash ${CMAKE_SOURCE_DIR}/tests/include_order.
 # with answers known by hand; no renderer, about a second.
 add_test(NAME ExperimentTables COMMAND bash ${CMAKE_SOURCE_DIR}/tests/experiments/summary_check.sh)
 
+# compare's test of two sets of runs on renders, through the program: the
+# short versions of tests/experiments/compare_sets.sh (30 pairs of sets of
+# one procedure for ups, rapt and ours; three differences it must see).
+# One render at a time: ctest runs two tests at once.
+add_test(NAME CompareSetsFalseAlarms COMMAND bash ${CMAKE_SOURCE_DIR}/tests/experiments/compare_sets.sh
+         quick-false-alarms ${CMAKE_BINARY_DIR}/test-data/compare-sets-false-alarms)
+add_test(NAME CompareSetsPower COMMAND bash ${CMAKE_SOURCE_DIR}/tests/experiments/compare_sets.sh
+         quick-power ${CMAKE_BINARY_DIR}/test-data/compare-sets-power)
+set_tests_properties(CompareSetsFalseAlarms CompareSetsPower PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "PHOTONSHOOT=$<TARGET_FILE:photonshoot>;JOBS=1")
+
 # No tracked file outside notes/results/ names a path outside the repository.
 add_test(NAME StandaloneCheck COMMAND bash ${CMAKE_SOURCE_DIR}/tests/standalone_check.sh ${CMAKE_SOURCE_DIR})
 

@@ -9,6 +9,7 @@
 
 #include "binomial_bounds.h"
 #include "cli_runner.h"
+#include "constant_image.h"
 #include "image/noise_test.h"
 #include "image/tile_sign_test.h"
 #include "scene/emitters.h"
@@ -18,15 +19,9 @@
 namespace ps {
 namespace {
 
-Image constant(int w, int h, float v) {
-  Image image(w, h);
-  for (float& x : image.rgb) x = v;
-  return image;
-}
-
 // 48x24 holds two cells; each tile is the 16x16 centre of its 24x24 cell.
 TEST(TileSignTest, TilesAreTheCellCentresAndTheStatisticByHand) {
-  Image a = constant(48 + 5, 24 + 7, 1.0f), b = a;  // partial cells at the right and bottom are left out
+  Image a = testing::constant_image(48 + 5, 24 + 7, 1.0f), b = a;  // partial cells at the right and bottom are left out
   for (int y = 4; y < 20; ++y) {
     for (int x = 4; x < 20; ++x) b.pixel(x, y)[0] = 4.0f;       // tile 0: sum b - sum a = 256 * 3
     for (int x = 28; x < 44; ++x) b.pixel(x, y)[0] = 2.5f;      // tile 1: 256 * 1.5
@@ -44,7 +39,7 @@ TEST(TileSignTest, TilesAreTheCellCentresAndTheStatisticByHand) {
   t = tile_sign_test(a, b);
   EXPECT_NEAR(t.z_shift, z, 1e-12);
   // A black tile in both images is left out.
-  Image dark = constant(48, 24, 0.0f);
+  Image dark = testing::constant_image(48, 24, 0.0f);
   for (int y = 0; y < 24; ++y)
     for (int x = 24; x < 48; ++x) dark.pixel(x, y)[0] = 1.0f;
   EXPECT_EQ(tile_sign_test(dark, dark).tiles, 1);
@@ -53,7 +48,7 @@ TEST(TileSignTest, TilesAreTheCellCentresAndTheStatisticByHand) {
 // Twelve tiles all brighter in b: of the 2^12 sign patterns only two reach
 // |sum|, so p = 2 / 4096 up to the draws' error.
 TEST(TileSignTest, EveryTileBrighterGivesTheSmallestPValue) {
-  const Image a = constant(24 * 4, 24 * 3, 1.0f), b = constant(24 * 4, 24 * 3, 1.1f);
+  const Image a = testing::constant_image(24 * 4, 24 * 3, 1.0f), b = testing::constant_image(24 * 4, 24 * 3, 1.1f);
   const TileSignTest t = tile_sign_test(a, b);
   EXPECT_EQ(t.tiles, 12);
   EXPECT_NEAR(t.z_shift, std::sqrt(12.0), 1e-9);

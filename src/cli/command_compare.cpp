@@ -1,8 +1,14 @@
 // photonshoot compare A.exr B.exr: B's error against A as the reference,
 // one "name: value" line per metric, then the noise-aware verdict: is B the
 // same image as A up to noise? (notes/formats.md, "Noise-aware comparison").
+// compare A1.exr ... -- B1.exr ...: the same for two sets of independent
+// runs, the metrics of B's mean image against A's, the verdict from the
+// runs' spread (image/run_set_test.h); one image a side is the pair form.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "cli/commands.h"
 #include "cli/output_paths.h"
@@ -11,6 +17,7 @@
 #include "image/metrics.h"
 #include "image/noise_test.h"
 #include "image/png_preview.h"
+#include "image/run_set_test.h"
 #include "image/tile_sign_test.h"
 
 namespace ps {
@@ -71,14 +78,59 @@ void print_pair_test(const Image& a, const Image& b) {
   print_verdict(t.p_value >= kFalseAlarmRate);
 }
 
-}  // namespace
+const char* const kChannelNames[3] = {"r", "g", "b"};
 
-int run_compare(const Args& args) {
+std::string region_text(const ImageRegion& r, int width, int height, int channel) {
+  const std::string where = r.x0 == 0 && r.y0 == 0 && r.x1 == width && r.y1 == height
+                                ? std::string("the whole image")
+                                : "x " + std::to_string(r.x0) + "-" + std::to_string(r.x1 - 1) + ", y " +
+                                      std::to_string(r.y0) + "-" + std::to_string(r.y1 - 1);
+  return where + ", channel " + kChannelNames[channel];
+}
+
+void print_set_test(const RunSetTest& t, int width, int height, bool exchangeable) {
+  const int k = t.runs_per_side;
+  line("runs", std::to_string(k) + " against " + std::to_string(k));
+  line("entries", std::to_string(t.entries) + " (the whole image and " + std::to_string(kRegionGrid) + "x" +
+                      std::to_string(kRegionGrid) + " regions, each channel; " + std::to_string(t.constant_entries) +
+                      " equal in every run left out)");
+  line("mean_a", number(t.mean_a) + " +- " + number(t.mean_a_se));
+  line("mean_b", number(t.mean_b) + " +- " + number(t.mean_b_se));
+  // (B - A) / A of the whole image's mean, the effect's size; A = 0 has none.
+  if (t.mean_a != 0) {
+    const double se = std::sqrt(t.mean_a_se * t.mean_a_se + t.mean_b_se * t.mean_b_se) / std::abs(t.mean_a);
+    line("mean_shift", number((t.mean_b - t.mean_a) / t.mean_a) + " +- " + number(se));
+  } else {
+    line("mean_shift", "none (the mean of A is 0)");
+  }
+  line("z_max", number(t.z_max));
+  if (t.entries > 0) line("z_max_at", region_text(t.z_max_region, width, height, t.z_max_channel));
+  line("label_splits", std::to_string(t.splits) + (t.enumerated ? " (all)" : " (drawn at random)"));
+  line("p_value", number(t.p_value));
+  line("test", std::string("largest |z| over the entries, z = the difference of the side means in units of its "
+                               "spread over all runs; p_value: the share of the splits of the ") +
+                   std::to_string(2 * k) + " run labels into two sides with a z_max as large (" +
+                   (exchangeable ? "exact" : "exact for one distribution; two procedures may differ in spread alone") + ")");
+  print_verdict(t.p_value >= kFalseAlarmRate);
+}
+
+// --diff and its preview, checked against the inputs before any work.
+void check_diff_output(const Args& args, const std::vector<NamedPath>& inputs) {
   if (args.has(option::diff))
-    check_outputs({{"the reference", args.positional[0]}, {"the test image", args.positional[1]}},
-                  {{"--diff", args.text(option::diff)}, {"the PNG preview of --diff", preview_path_for(args.text(option::diff))}});
-  const std::string& reference_name = args.positional[0];
-  const std::string& test_name = args.positional[1];
+    check_outputs(inputs, {{"--diff", args.text(option::diff)},
+                           {"the PNG preview of --diff", preview_path_for(args.text(option::diff))}});
+}
+
+// |test - reference| into --diff, when it is given.
+void write_diff(const Args& args, const Image& reference, const Image& test, const ImageNames& names) {
+  if (!args.has(option::diff)) return;
+  Image diff = difference_image(reference, test, names);
+  write_exr(args.text(option::diff), diff);
+  write_png_preview(preview_path_for(args.text(option::diff)), diff, 0.0);
+}
+
+int compare_pair(const Args& args, const std::string& reference_name, const std::string& test_name) {
+  check_diff_output(args, {{"the reference", reference_name}, {"the test image", test_name}});
   Image reference = read_exr(reference_name);
   Image test = read_exr(test_name);
   const ImageNames names{reference_name, test_name};
@@ -99,13 +151,51 @@ int run_compare(const Args& args) {
   if (plan.mode == NoiseMode::sigma) print_sigma_test(sigma_test);
   else if (plan.mode == NoiseMode::pair) print_pair_test(reference, test);
   else print_no_verdict(plan.reason);
-
-  if (args.has(option::diff)) {
-    Image diff = difference_image(reference, test, names);
-    write_exr(args.text(option::diff), diff);
-    write_png_preview(preview_path_for(args.text(option::diff)), diff, 0.0);
-  }
+  write_diff(args, reference, test, names);
   return 0;
+}
+
+int compare_sets(const Args& args, const std::vector<std::string>& a_names, const std::vector<std::string>& b_names) {
+  std::vector<std::string> names = a_names;
+  names.insert(names.end(), b_names.begin(), b_names.end());
+  std::vector<NamedPath> inputs;
+  for (const std::string& n : names) inputs.push_back({"an input image", n});
+  check_diff_output(args, inputs);
+  std::vector<Image> images;
+  for (const std::string& n : names) images.push_back(read_exr(n));
+  // Sizes and finite values, each image named (against the first).
+  for (size_t i = 1; i < images.size(); ++i) compare_images(images[0], images[i], kRelMseEpsilon, {names[0], names[i]});
+  std::vector<NamedImage> a, b;
+  std::vector<const Image*> runs_a, runs_b;
+  for (size_t i = 0; i < images.size(); ++i) {
+    const bool in_a = i < a_names.size();
+    (in_a ? a : b).push_back({&images[i], names[i]});
+    (in_a ? runs_a : runs_b).push_back(&images[i]);
+  }
+  const Image mean_a = mean_of_runs(runs_a), mean_b = mean_of_runs(runs_b);
+  const ImageNames mean_names{"the mean of A's runs", "the mean of B's runs"};
+  const ImageMetrics m = compare_images(mean_a, mean_b, kRelMseEpsilon, mean_names);
+  const ComparisonPlan plan = plan_set_comparison(a, b);
+  RunSetTest set_test;
+  if (plan.mode == NoiseMode::sets) set_test = run_set_test(runs_a, runs_b);
+
+  std::fputs(format_metrics(m).c_str(), stdout);
+  line("noise", plan.noise);
+  if (plan.mode == NoiseMode::sets) print_set_test(set_test, mean_a.width, mean_a.height, plan.exchangeable);
+  else print_no_verdict(plan.reason);
+  write_diff(args, mean_a, mean_b, mean_names);
+  return 0;
+}
+
+}  // namespace
+
+int run_compare(const Args& args) {
+  const auto& words = args.positional;
+  const auto separator = std::find(words.begin(), words.end(), kSetSeparator);
+  if (separator == words.end()) return compare_pair(args, words[0], words[1]);
+  const std::vector<std::string> a(words.begin(), separator), b(separator + 1, words.end());
+  if (a.size() == 1 && b.size() == 1) return compare_pair(args, a[0], b[0]);
+  return compare_sets(args, a, b);
 }
 
 }  // namespace ps

@@ -14,9 +14,20 @@
 // - two path-traced images must have the same max depth and camera (the
 //   expected image depends on both);
 // - otherwise the sigma of whichever images carry one.
+// Two sets of runs (plan_set_comparison) are compared by their runs'
+// spread (image/run_set_test.h), for every method: K runs on each side,
+// K >= kMinimumRunsPerSide; no seed twice; each side's runs share their
+// settings; the sides share size, camera, iterations and what fixes the
+// expected image (SPPM: photons, alpha, radius, radius rule, max depth;
+// the path tracer: max depth). Sides of other methods or settings (two
+// procedures) are allowed when their expected images may agree (SPPM
+// methods under Eq. (13)'s radius rule): the test stays exact for runs of
+// one distribution, and the noise line says that two procedures may
+// differ in their spread alone.
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "image/image.h"
 
@@ -25,6 +36,7 @@ namespace ps {
 enum class NoiseMode {
   sigma,  // per-pixel standard errors (image/noise_test.h)
   pair,   // two SPPM runs of the same settings (image/tile_sign_test.h)
+  sets,   // two sets of independent runs (image/run_set_test.h)
   none,   // no verdict; `reason` says why
 };
 
@@ -33,9 +45,19 @@ struct ComparisonPlan {
   bool reference_sigma = false, test_sigma = false;  // mode sigma: whose sigma enters
   std::string noise;   // what the noise estimate is, and what is compared with what
   std::string reason;  // mode none: why there is no verdict
+  bool exchangeable = false;  // mode sets: one procedure on both sides (not two methods or settings)
+};
+
+struct NamedImage {
+  const Image* image = nullptr;
+  std::string name;  // its file, for messages
 };
 
 ComparisonPlan plan_comparison(const Image& reference, const std::string& reference_name, const Image& test,
                                const std::string& test_name);
+
+// a: the images before --, b: those after it (sizes and finite values are
+// the caller's to check: compare_images).
+ComparisonPlan plan_set_comparison(const std::vector<NamedImage>& a, const std::vector<NamedImage>& b);
 
 }  // namespace ps

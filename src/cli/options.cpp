@@ -159,7 +159,9 @@ std::string usage_line(const std::string& command) {
   if (command == "trace-rays") return "photonshoot trace-rays SCENE.gltf IN.rays OUT.hits [options]";
   if (command == "trace-photons")
     return "photonshoot trace-photons SCENE.gltf IN.u OUT.photons [options]";
-  if (command == "compare") return "photonshoot compare REFERENCE.exr TEST.exr [options]";
+  if (command == "compare")
+    return "photonshoot compare REFERENCE.exr TEST.exr [options], or compare A1.exr A2.exr ... -- B1.exr B2.exr ... "
+           "[options]";
   if (command == "info") return "photonshoot info SCENE.gltf";
   return "photonshoot COMMAND ...";
 }
@@ -208,7 +210,7 @@ Args parse_args(const std::string& command, const std::vector<std::string>& argv
   std::vector<const Option*> given_order;
   for (size_t i = 0; i < argv.size(); ++i) {
     const std::string& a = argv[i];
-    if (a.empty() || a[0] != '-') {
+    if (a.empty() || a[0] != '-' || (a == kSetSeparator && command == "compare")) {
       args.positional.push_back(a);
       continue;
     }
@@ -233,7 +235,13 @@ Args parse_args(const std::string& command, const std::vector<std::string>& argv
     given_order.push_back(o);
     args.given_.insert(name);
   }
-  if (args.positional.size() != positional_count) {
+  const auto separator = std::find(args.positional.begin(), args.positional.end(), kSetSeparator);
+  if (separator != args.positional.end()) {
+    if (separator == args.positional.begin() || separator + 1 == args.positional.end() ||
+        std::find(separator + 1, args.positional.end(), kSetSeparator) != args.positional.end())
+      throw InputError(command + ": one -- between two sets of images, each of one or more; usage: " +
+                       usage_line(command));
+  } else if (args.positional.size() != positional_count) {
     throw InputError(command + ": expected " + std::to_string(positional_count) + " argument(s), got " +
                      std::to_string(args.positional.size()) + "; usage: " + usage_line(command));
   }

@@ -50,6 +50,10 @@ struct Args {
   friend Args parse_args(const std::string&, const std::vector<std::string>&, size_t);
 };
 
+// compare's two sets of images, A1 ... -- B1 ...: the bare -- stays in
+// `positional` between them (and then any count of arguments is taken).
+inline constexpr const char* kSetSeparator = "--";
+
 // Throws InputError as listed above (`positional_count` arguments expected).
 Args parse_args(const std::string& command, const std::vector<std::string>& argv, size_t positional_count);
 
