@@ -54,6 +54,10 @@ struct Args {
 // --plain: the tier of the structures a command runs on (util/tier.h).
 inline Tier tier_of(const Args& args) { return args.flag(option::plain) ? Tier::plain : Tier::fast; }
 
+// compare's two sets of images, A1 ... -- B1 ...: the bare -- stays in
+// `positional` between them (and then any count of arguments is taken).
+inline constexpr const char* kSetSeparator = "--";
+
 // Throws InputError as listed above (`positional_count` arguments expected).
 Args parse_args(const std::string& command, const std::vector<std::string>& argv, size_t positional_count);
 
