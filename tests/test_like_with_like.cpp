@@ -149,6 +149,17 @@ TEST(LikeWithLike, SetsOfOneProcedureAreExchangeable) {
   EXPECT_TRUE(plan_set_comparison(plain.named(), brighter.named()).exchangeable);
 }
 
+// The tier (--plain) changes no output, so runs of both tiers are one
+// procedure, within a side and between the sides.
+TEST(LikeWithLike, SetsMayMixThePlainAndTheFastTier) {
+  RunSet a = run_set("a", 1, 6), b = run_set("b", 7, 6);
+  for (size_t i = 0; i < a.images.size(); ++i) a.images[i].metadata.push_back({"plain", i % 2 ? "1" : ""});
+  for (Image& im : b.images) im.metadata.push_back({"plain", "1"});
+  const ComparisonPlan plan = plan_set_comparison(a.named(), b.named());
+  EXPECT_EQ(plan.mode, NoiseMode::sets) << plan.reason;
+  EXPECT_TRUE(plan.exchangeable) << plan.noise;
+}
+
 // No verdict for sets a and b, for a reason that holds `words`.
 ::testing::AssertionResult refused_with(const RunSet& a, const RunSet& b, const std::string& words) {
   const ComparisonPlan plan = plan_set_comparison(a.named(), b.named());

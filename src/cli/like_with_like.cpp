@@ -47,11 +47,12 @@ const std::vector<std::string> kSppmSettings = {"iterations_run", "photon_paths"
 const std::vector<std::string> kPathTracerSettings = {"max-depth", "camera"};
 
 // Sets of runs. Header keys that differ from run to run of one procedure:
-// its seed, where its files went, its time, what it printed, and R_0 drawn
-// from the run's own first hit points (--radius 0).
+// its seed, where its files went, its time, what it printed, R_0 drawn
+// from the run's own first hit points (--radius 0), and the tier, which
+// changes no output (--plain, util/tier.h).
 const std::vector<std::string> kPerRunKeys = {"seed",      "out",           "stats",          "dump",
                                               "dump-every", "reference",    "render_seconds", "initial_radius",
-                                              "quiet",     "exposure"};
+                                              "quiet",     "exposure",     "plain"};
 // Keys whose difference between the sides is the question asked, not
 // another procedure.
 const std::vector<std::string> kQuestionKeys = {"scene", "version"};
