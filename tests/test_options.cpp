@@ -403,6 +403,48 @@ TEST(OptionTable, ArgsHoldTheOptionsTheMethodReadsAndTrackWhichWereRead) {
   EXPECT_EQ(render_args({"--seed", "4611686018427387904"}).integer(option::seed), 4611686018427387904LL);
 }
 
+// A number is recorded as the value it parsed to, in one spelling (issue
+// 26, defect 18): `--seed 01`, `+1` and ` 1` used to be recorded as typed,
+// so compare's same-seed guard missed two bit-identical renders. Integers in
+// decimal, reals in the fewest digits that read back to the same double
+// (-0 as 0); choices and file names as given.
+TEST(OptionTable, NumbersAreRecordedInOneSpellingOfTheirValue) {
+  for (const std::string& seed : {"01", "+1", " 1", "1"}) {
+    const Args a = render_args({"--method", "ups", "--seed", seed, "--alpha", "0.50", "--radius", "1e-3",
+                                "--photons", "+0700", "--exposure", "-0"});
+    EXPECT_EQ(a.values.at("--seed"), "1") << "'" << seed << "'";
+    EXPECT_EQ(a.values.at("--alpha"), "0.5");
+    EXPECT_EQ(a.values.at("--radius"), "0.001");
+    EXPECT_EQ(a.values.at("--photons"), "700");
+    EXPECT_EQ(a.values.at("--exposure"), "0");
+    EXPECT_EQ(a.integer(option::seed), 1);
+    EXPECT_EQ(a.real(option::alpha), 0.5);
+  }
+  EXPECT_EQ(render_args({"--method", "ups", "--alpha", "0x1p-1"}).values.at("--alpha"), "0.5");
+  EXPECT_EQ(render_args({"--method", "ups", "--radius", "0.1234567890123456789"}).values.at("--radius"),
+            "0.12345678901234568");
+}
+
+// The same through the program: the header and --stats hold the parsed
+// seed, and compare sees that two renders share it.
+TEST(Options, TheSameSeedSpelledTwoWaysIsOneSeedToCompare) {
+  const std::string dir = scratch_dir("options-canonical-seed");
+  for (const std::string& spelling : {"01", "1"}) {
+    const std::string out = dir + "/seed" + spelling + ".exr", stats = dir + "/seed" + spelling + ".json";
+    CliResult r = run_cli(render_base(out) + " --method pt --spp 2 --quiet --seed '" + spelling + "' --stats " + stats);
+    ASSERT_EQ(r.status, 0) << r.output;
+    std::string seed;
+    for (const auto& [key, value] : read_exr(out).metadata)
+      if (key == "seed") seed = value;
+    EXPECT_EQ(seed, "1") << spelling;
+    EXPECT_TRUE(contains(read_file_bytes(stats), "\"seed\": \"1\"")) << read_file_bytes(stats);
+  }
+  CliResult c = run_cli("compare " + dir + "/seed1.exr " + dir + "/seed01.exr");
+  ASSERT_EQ(c.status, 0) << c.output;
+  EXPECT_TRUE(contains(c.output, "consistent: none")) << c.output;
+  EXPECT_TRUE(contains(c.output, "both runs used seed 1")) << c.output;
+}
+
 // --paper sets every published choice the method reads, beside an
 // explicit option that agrees; one that contradicts it is refused.
 TEST(OptionTable, PaperSetsThePublishedChoicesAndRefusesAContradiction) {

@@ -90,26 +90,31 @@ std::string range_text(const Option& o, const OptionRange& r) {
   return "[" + format_number(o.kind, r.lo) + ", " + format_number(o.kind, r.hi) + "]";
 }
 
-// Throws InputError when `value` is not a value of `o` for `method`.
-void check_value(const Option& o, const std::string& value, MethodSet method) {
+// Throws InputError when `value` is not a value of `o` for `method`; else
+// returns what is recorded (the EXR header, --stats): a number in one
+// spelling of the value it parsed to (`--seed 01`, `+1` and ` 1` all read
+// 1, and compare's same-seed guard compares this text), anything else as given.
+std::string checked_value(const Option& o, const std::string& value, MethodSet method) {
   const std::string name = o.name;
   if (o.kind == OptionKind::choice) {
     for (const char* c : o.choices)
-      if (c && value == c) return;
+      if (c && value == c) return value;
     throw InputError(name + ": unknown value '" + value + "' (" + choice_list(o) + ")");
   }
   // A file name given empty (`--stats=`, `--stats ""`) would switch the
   // output off without a word: refused.
   if (o.kind == OptionKind::text && value.empty()) throw InputError(name + " needs a value " + o.value_name + ", got ''");
-  if (!is_number(o.kind)) return;
+  if (!is_number(o.kind)) return value;
   const OptionRange r = range_for(o, method);
   bool inside = false;
   char* end = nullptr;
+  std::string canonical;
   if (o.kind == OptionKind::real) {
     double v = std::strtod(value.c_str(), &end);
     if (value.empty() || *end != '\0' || !std::isfinite(v))
       throw InputError(name + ": expected a finite number, got '" + value + "'");
     inside = v >= r.lo && v <= r.hi;
+    canonical = format_number(o.kind, v + 0.0);  // + 0.0: -0 reads 0
   } else {
     errno = 0;
     long long v = std::strtoll(value.c_str(), &end, 10);
@@ -118,6 +123,7 @@ void check_value(const Option& o, const std::string& value, MethodSet method) {
     inside = v >= int64_t(r.lo) && v <= int64_t(r.hi);  // every bound is a whole double (option_table.h)
     if (inside && o.kind == OptionKind::odd_integer && v % 2 == 0)
       throw InputError(name + ": " + value + " is even; it must be odd");
+    canonical = std::to_string(v);
   }
   if (!inside) {
     std::string which;
@@ -127,6 +133,7 @@ void check_value(const Option& o, const std::string& value, MethodSet method) {
     }
     throw InputError(name + ": " + value + " is out of range " + range_text(o, r) + which);
   }
+  return canonical;
 }
 
 // The help's second line of a row: [default], the values allowed and, for
@@ -241,7 +248,7 @@ Args parse_args(const std::string& command, const std::vector<std::string>& argv
   if (takes(option::method, command)) {
     auto m = given.find(option::method.name);
     const std::string method = m != given.end() ? m->second : default_text(option::method);
-    check_value(option::method, method, 0);
+    checked_value(option::method, method, 0);
     for (size_t i = 0; i < kMethodNames.size(); ++i)
       if (method == kMethodNames[i]) args.method = 1u << i;
     for (const Option* o : given_order)
@@ -253,8 +260,7 @@ Args parse_args(const std::string& command, const std::vector<std::string>& argv
     if (!takes(*o, command) || (args.method && !(o->methods & args.method))) continue;
     auto g = given.find(o->name);
     const std::string value = g != given.end() ? g->second : default_text(*o);
-    if (g != given.end() || !value.empty()) check_value(*o, value, args.method);
-    args.values[o->name] = value;
+    args.values[o->name] = g != given.end() || !value.empty() ? checked_value(*o, value, args.method) : value;
   }
   // --paper: the published choices (kPaperChoices) for the options the
   // method reads; one given explicitly with another value contradicts it.

@@ -21,7 +21,8 @@ struct Args {
   MethodSet method = 0;  // render: the chosen method's bit; other commands: 0
   std::vector<std::string> positional;
   // Every option the command (render: the method) reads, given or default;
-  // what the EXR header and --stats record.
+  // what the EXR header and --stats record: numbers in one spelling of the
+  // value they parsed to ("01" is "1", "1e-3" is "0.001"), the rest as given.
   std::map<std::string, std::string> values;
 
   // Each accessor reads an option of `values` (std::logic_error for one the
