@@ -259,7 +259,8 @@ TEST(OptionTable, EveryRowIsWellFormed) {
       EXPECT_EQ(covered & r.methods, 0u) << "two ranges for one method";
       covered |= r.methods;
       EXPECT_LE(r.lo, r.hi);
-      EXPECT_TRUE(r.lo <= o->number && o->number <= r.hi) << "default outside [" << r.lo << ", " << r.hi << "]";
+      EXPECT_TRUE((r.lo <= o->number && o->number <= r.hi) || (o->zero_is_automatic && o->number == 0))
+          << "default outside [" << r.lo << ", " << r.hi << "]";
       if (o->kind != OptionKind::real) {
         for (double v : {r.lo, r.hi, o->number}) {
           EXPECT_EQ(v, std::floor(v));
@@ -272,6 +273,10 @@ TEST(OptionTable, EveryRowIsWellFormed) {
     }
     if (o->kind == OptionKind::odd_integer) {
       EXPECT_EQ(int64_t(o->number) % 2, 1);
+    }
+    if (o->zero_is_automatic) {
+      EXPECT_EQ(o->kind, OptionKind::real);
+      EXPECT_GT(o->ranges[0].lo, 0) << "0 is the automatic value, not in the range";
     }
     if (o->kind == OptionKind::choice) {
       ASSERT_GE(o->number, 0);
@@ -403,13 +408,39 @@ TEST(OptionTable, ArgsHoldTheOptionsTheMethodReadsAndTrackWhichWereRead) {
   EXPECT_EQ(render_args({"--seed", "4611686018427387904"}).integer(option::seed), 4611686018427387904LL);
 }
 
+// --radius and --visibility-radius: 0 (automatic) or [1e-15, 1e30] (issue
+// 26, defect 14). Values inside the old range [0, 1e30] but below 1e-162
+// rendered the whole run, then exited 1 on a NaN pixel (R^2 underflows in
+// the radiance estimate); 1e-320 said "internal error". Now refused before
+// any work, exit 2, naming the option; both ends of the range render.
+TEST(Options, ARadiusBelowItsRangeIsRefusedBeforeTheRender) {
+  const std::string dir = scratch_dir("options-tiny-radius");
+  const std::string base = render_base(dir + "/r.exr") + " --method ups --iterations 2 --photons 200 --quiet";
+  for (std::string radius : {"1e-163", "1e-320", "1e-16"}) {
+    for (std::string option : {"--radius", "--visibility-radius"}) {
+      CliResult r = run_cli(base + " " + option + " " + radius);
+      EXPECT_EQ(r.status, 2) << option << " " << radius << "\n" << r.output;
+      EXPECT_TRUE(contains(r.output, option + ": " + radius + " is out of range [1e-15, 1e+30] (or 0: automatic)"))
+          << r.output;
+      EXPECT_EQ(count_lines(r.output), 1) << r.output;
+    }
+  }
+  for (std::string radius : {"1e-15", "1e30", "0"}) {
+    CliResult r = run_cli(base + " --radius " + radius + " --visibility-radius " + radius);
+    EXPECT_EQ(r.status, 0) << radius << "\n" << r.output;
+    for (float v : read_exr(dir + "/r.exr").rgb) ASSERT_TRUE(std::isfinite(v)) << radius;
+  }
+  EXPECT_EQ(render_args({"--method", "ups", "--radius", "0"}).real(option::radius), 0);
+  EXPECT_THROW(render_args({"--method", "ups", "--radius", "-1e-20"}), InputError);
+}
+
 // A number is recorded as the value it parsed to, in one spelling (issue
 // 26, defect 18): `--seed 01`, `+1` and ` 1` used to be recorded as typed,
 // so compare's same-seed guard missed two bit-identical renders. Integers in
 // decimal, reals in the fewest digits that read back to the same double
 // (-0 as 0); choices and file names as given.
 TEST(OptionTable, NumbersAreRecordedInOneSpellingOfTheirValue) {
-  for (const std::string& seed : {"01", "+1", " 1", "1"}) {
+  for (std::string seed : {"01", "+1", " 1", "1"}) {
     const Args a = render_args({"--method", "ups", "--seed", seed, "--alpha", "0.50", "--radius", "1e-3",
                                 "--photons", "+0700", "--exposure", "-0"});
     EXPECT_EQ(a.values.at("--seed"), "1") << "'" << seed << "'";
@@ -429,7 +460,7 @@ TEST(OptionTable, NumbersAreRecordedInOneSpellingOfTheirValue) {
 // seed, and compare sees that two renders share it.
 TEST(Options, TheSameSeedSpelledTwoWaysIsOneSeedToCompare) {
   const std::string dir = scratch_dir("options-canonical-seed");
-  for (const std::string& spelling : {"01", "1"}) {
+  for (std::string spelling : {"01", "1"}) {
     const std::string out = dir + "/seed" + spelling + ".exr", stats = dir + "/seed" + spelling + ".json";
     CliResult r = run_cli(render_base(out) + " --method pt --spp 2 --quiet --seed '" + spelling + "' --stats " + stats);
     ASSERT_EQ(r.status, 0) << r.output;
@@ -575,6 +606,7 @@ TEST(OptionTable, ReadmeDefaultsListEveryOptionOfRenderAsTheTableHasIt) {
           if (r.methods) expected.insert(expected.end(), {r.lo, r.hi});
         EXPECT_EQ(bounds, expected) << values;
         EXPECT_EQ(values.compare(0, 4, "odd,") == 0, o->kind == OptionKind::odd_integer) << values;
+        EXPECT_EQ(values.compare(0, 5, "0 or ") == 0, o->zero_is_automatic) << values;
         break;
       }
       case OptionKind::choice: {

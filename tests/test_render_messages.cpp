@@ -27,11 +27,11 @@ const std::string kSppm16 = " --width 16 --height 16 --quiet";
 TEST(RenderMessages, ATooSmallVisibilityRadiusIsNamedAsGivenAndNotBlamedOnTheScene) {
   const std::string dir = scratch_dir("msg-rvis");
   const std::string scene = source_path("scenes/cornell.gltf");
-  CliResult r = run_cli("render " + scene + " --method ups --iterations 1 --photons 100 --visibility-radius 1e-30" + kSppm16 +
+  CliResult r = run_cli("render " + scene + " --method ups --iterations 1 --photons 100 --visibility-radius 0.001" + kSppm16 +
                         " --out " + dir + "/o.exr");
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_EQ(count_lines(r.output), 1) << r.output;
-  EXPECT_EQ(r.output.rfind("photonshoot render: --visibility-radius 1e-30 is below the initial radius R_0 = ", 0), 0u)
+  EXPECT_EQ(r.output.rfind("photonshoot render: --visibility-radius 0.001 is below the initial radius R_0 = ", 0), 0u)
       << r.output;
   EXPECT_EQ(r.output.find(scene), std::string::npos) << r.output;
 }

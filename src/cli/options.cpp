@@ -113,7 +113,7 @@ std::string checked_value(const Option& o, const std::string& value, MethodSet m
     double v = std::strtod(value.c_str(), &end);
     if (value.empty() || *end != '\0' || !std::isfinite(v))
       throw InputError(name + ": expected a finite number, got '" + value + "'");
-    inside = v >= r.lo && v <= r.hi;
+    inside = (v >= r.lo && v <= r.hi) || (o.zero_is_automatic && v == 0);
     canonical = format_number(o.kind, v + 0.0);  // + 0.0: -0 reads 0
   } else {
     errno = 0;
@@ -131,7 +131,8 @@ std::string checked_value(const Option& o, const std::string& value, MethodSet m
       for (size_t i = 0; i < kMethodNames.size(); ++i)
         if (method == (1u << i)) which = std::string(" for --method ") + kMethodNames[i];
     }
-    throw InputError(name + ": " + value + " is out of range " + range_text(o, r) + which);
+    throw InputError(name + ": " + value + " is out of range " + range_text(o, r) + which +
+                     (o.zero_is_automatic ? " (or 0: automatic)" : ""));
   }
   return canonical;
 }
@@ -149,6 +150,7 @@ std::string values_text(const Option& o, const std::string& command) {
   if (o.kind == OptionKind::choice) s += " one of " + choice_list(o);
   if (is_number(o.kind)) {
     s += o.kind == OptionKind::real ? " a number" : o.kind == OptionKind::odd_integer ? " an odd whole number" : " a whole number";
+    if (o.zero_is_automatic) s += ", 0 or";
     if (!takes(option::method, command)) s += " in " + range_text(o, range_for(o, 0));
     for (const OptionRange& r : o.ranges) {
       if (!r.methods || !takes(option::method, command)) continue;

@@ -47,6 +47,9 @@ struct Option {
   MethodSet methods;       // render: the methods that read it (other commands: unused)
   const char* commands;    // space-separated commands that take it
   const char* help;        // one line; the paper's value where it has one
+  // A real whose 0 asks for an automatic value (--radius 0: four pixel
+  // footprints); its ranges hold the other values it takes.
+  bool zero_is_automatic = false;
 };
 
 // Row builders, so that each row below reads as one line of the table.
@@ -84,6 +87,10 @@ constexpr Option with_commands(Option o, const char* commands) {
   o.commands = commands;
   return o;
 }
+constexpr Option or_zero_for_automatic(Option o) {
+  o.zero_is_automatic = true;
+  return o;
+}
 constexpr Option flag_option(const char* name, MethodSet methods, const char* help) {
   return Option{name, "", OptionKind::flag, 0, "", {}, {}, methods, "render", help};
 }
@@ -105,8 +112,13 @@ inline constexpr Option photons = integer_option("--photons", "N", 50000, 1, dou
                                                  "photon paths per pass (paper: Door 200K, Dark Room 100K, Cornell 50K)");
 inline constexpr Option alpha = real_option("--alpha", "A", 0.7, 1e-6, 1, kSppmMethods,
                                             "alpha of Eq. (1), (2), (13) (paper: 0.7)");
-inline constexpr Option radius = real_option("--radius", "R", 0, 0, 1e30, kSppmMethods,
-                                             "initial radius R_0 in metres (0: four pixel footprints)");
+// A radius below 1e-15 m is finer than the float spacing of the coordinates
+// of a scene 1e-8 m across: it could gather nothing; below 1e-162, R^2
+// underflows to 0 in the radiance estimate (a NaN image).
+inline constexpr double kSmallestRadius = 1e-15;
+inline constexpr Option radius = or_zero_for_automatic(
+    real_option("--radius", "R", 0, kSmallestRadius, 1e30, kSppmMethods,
+                "initial radius R_0 in metres (0: four pixel footprints)"));
 inline constexpr Option radius_rule = choice_option("--radius-rule", "RULE", {"kz", "ppm"}, "kz", kSppmMethods,
                                                     "kz (Eq. (13), as the paper renders) or ppm (Eq. (2))");
 inline constexpr Option reference = text_option(
@@ -136,10 +148,10 @@ inline constexpr Option initial_state = integer_option(
     "1: first visible uniform path (paper); K > 1: resampled by F among K uniform paths");
 inline constexpr Option preprocess_passes = integer_option("--preprocess-passes", "N", 10, 0, 1 << 20, kOurs,
                                                            "UPS passes before the maps, pooled into the image (paper: 10)");
-inline constexpr Option visibility_radius = real_option(
-    "--visibility-radius", "R", 0, 0, 1e30, kSppmMethods,
+inline constexpr Option visibility_radius = or_zero_for_automatic(real_option(
+    "--visibility-radius", "R", 0, kSmallestRadius, 1e30, kSppmMethods,
     "fixed visibility radius r_vis >= R_0 (0: R_0; Section 4.3): ours' target U; for every SPPM method the "
-    "visible shares under r_vis in --stats");
+    "visible shares under r_vis in --stats"));
 inline constexpr Option delta = real_option("--delta", "D", 0.3, 1e-9, 1, kOurs, "delta of Eq. (9) (paper: 0.3)");
 inline constexpr Option k = real_option("--k", "K", 4, 0, 1e6, kOurs, "k of Eq. (9) (paper: 4)");
 inline constexpr Option rho_mid = choice_option("--rho-mid", "READING", {"mean", "median", "midrange"}, "mean", kOurs,
