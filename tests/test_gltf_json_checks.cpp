@@ -1,7 +1,8 @@
 // What the reader checks in a glTF file's own JSON before tinygltf reads it
 // (scene/gltf_load.h, scene/gltf_json_checks.h): the nesting depth, in a
 // .gltf and in a .glb's JSON chunk; values tinygltf would drop or clamp;
-// and messages of one bounded line whatever the file quotes.
+// a camera's yfov as the float it becomes; and messages of one bounded line
+// whatever the file quotes.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -131,6 +132,30 @@ TEST(GltfJsonChecks, TheSceneAsGlbReadsAsTheGltfDoes) {
   ASSERT_EQ(b.triangles.size(), 1u);
   for (int k = 0; k < 3; ++k) EXPECT_EQ(a.triangles[0].p[size_t(k)], b.triangles[0].p[size_t(k)]);
   EXPECT_NO_THROW(check_renderable(b, 0));
+}
+
+// Cameras as float sees them --------------------------------------------------
+
+// yfov is checked as the float the camera uses (issue 26, defect 19):
+// 3.14159263 lies below pi as a double but rounds to the float above pi,
+// whose half has a negative tangent (the image came out upside down); 1e-46
+// rounds to 0 (accepted, a camera seeing one point). Both are refused; the
+// largest float below pi is read, and its camera looks the right way up.
+TEST(GltfCamera, YfovIsCheckedAsTheFloatTheCameraUses) {
+  std::string dir = scratch_dir("gltf-yfov-float");
+  for (std::string yfov : {"3.14159263", "3.14159265", "1e-46", "1e-50"}) {
+    std::string message = read_error(dir, "t.gltf", replaced(triangle_gltf(), "\"yfov\":0.8", "\"yfov\":" + yfov));
+    EXPECT_NE(message.find("t.gltf: camera 0 has yfov " + yfov + ", which the renderer's float makes "),
+              std::string::npos)
+        << message;
+    EXPECT_NE(message.find("; it must lie in (0, pi)"), std::string::npos) << message;
+  }
+  write_file_bytes(dir + "/wide.gltf", replaced(triangle_gltf(), "\"yfov\":0.8", "\"yfov\":3.1415925"));
+  Scene scene = read_gltf(dir + "/wide.gltf");
+  ASSERT_EQ(scene.cameras.size(), 1u);
+  CameraRaster raster = camera_raster(scene.cameras[0], 8, 8);
+  EXPECT_GT(raster.tan_half, 0);
+  EXPECT_GT(dot(camera_ray(raster, 4, 0).d, scene.cameras[0].up), 0) << "the top row must look up";
 }
 
 // Messages --------------------------------------------------------------------

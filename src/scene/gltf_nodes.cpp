@@ -1,6 +1,7 @@
 #include "scene/gltf_nodes.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "math/real.h"
@@ -84,9 +85,21 @@ Camera place_camera(const tinygltf::Camera& camera, int camera_index, const Affi
                     int node_index, const std::string& path) {
   std::string name = "camera " + std::to_string(camera_index);
   double yfov = camera.perspective.yfov;
+  std::ostringstream s;
+  s.precision(9);  // every digit a float has: 3.14159263 is not pi
   if (!(std::isfinite(yfov) && yfov > 0 && yfov < kPiD)) {
-    std::ostringstream s;
     s << name << " has yfov " << yfov << "; it must lie in (0, pi)";
+    throw gltf_error(path, s.str());
+  }
+  // The camera uses yfov as a float (camera_raster's tan(yfov / 2), the
+  // same expression here): a double just below pi rounds to the float above
+  // it, whose half's tangent is negative (an upside-down image), and a tiny
+  // one to 0 or a subnormal (a camera seeing one point).
+  const Real yfov_float = Real(yfov);
+  const Real tan_half = std::tan(yfov_float * Real(0.5));
+  if (!(yfov_float >= std::numeric_limits<Real>::min() && tan_half > 0 && std::isfinite(tan_half))) {
+    s << name << " has yfov " << yfov << ", which the renderer's float makes " << yfov_float
+      << "; it must lie in (0, pi)";
     throw gltf_error(path, s.str());
   }
   // tinygltf stores 0 when aspectRatio is absent: "use the image's".

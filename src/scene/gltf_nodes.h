@@ -18,8 +18,9 @@ Affine node_local_transform(const tinygltf::Node& node, int node_index, const st
 // The perspective camera `camera` placed by a node whose world transform is
 // `world`: it looks down the node's -Z with +Y up; the node's scale is
 // ignored (directions normalized, up made orthogonal to forward). Throws
-// InputError for a yfov outside (0, pi), a negative aspect ratio, or a
-// transform that collapses the view directions.
+// InputError for a yfov outside (0, pi) as a double or as the float the
+// camera uses (3.14159263 rounds to the float above pi, 1e-46 to 0), a
+// negative aspect ratio, or a transform that collapses the view directions.
 Camera place_camera(const tinygltf::Camera& camera, int camera_index, const Affine& world,
                     int node_index, const std::string& path);
 
