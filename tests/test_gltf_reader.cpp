@@ -431,5 +431,32 @@ TEST(SceneSummary, ReportsDegenerateTrianglesAndWarnings) {
   EXPECT_NE(summary.find("warning: 1 degenerate triangle skipped for tracing"), std::string::npos) << summary;
 }
 
+// info prints the file's names escaped (issue 26, defect 22): they used to
+// go out raw, so a material named with ESC [31m coloured the terminal, a
+// BEL rang it and CR LF forged a line. Control characters, C1 controls
+// (U+0080-U+009F, which some terminals obey), the quote and the backslash
+// are written C style; other UTF-8 stays as it is.
+TEST(SceneSummary, NamesFromTheFileArePrintedEscaped) {
+  Scene scene;
+  scene.path = "scene.gltf";
+  Material m;
+  m.name = "\x1b[31mred\x07\r\nmaterial 9: \"forged\" \\ \xc2\x9b" "2J \xc3\xa9t\xc3\xa9 \x7f";
+  scene.materials.push_back(m);
+  Camera camera;
+  camera.name = "cam\tera\x1b";
+  scene.cameras.push_back(camera);
+  scene.warnings.push_back("material 0 \"a\x1b" "b\xc2\x85" "c\" is approximated");
+  const std::string summary = describe_scene(scene);
+  EXPECT_NE(summary.find("material 0: \"\\x1b[31mred\\x07\\r\\nmaterial 9: \\\"forged\\\" \\\\ \\u009b2J "
+                         "\xc3\xa9t\xc3\xa9 \\x7f\" diffuse"),
+            std::string::npos)
+      << summary;
+  EXPECT_NE(summary.find("camera 0: \"cam\\tera\\x1b\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("warning: material 0 \"a\\x1bb\\u0085c\" is approximated\n"), std::string::npos) << summary;
+  for (unsigned char c : summary) EXPECT_TRUE(c == '\n' || (c >= 0x20 && c != 0x7f)) << int(c);
+  EXPECT_EQ(summary.find("\xc2\x9b"), std::string::npos);
+  EXPECT_EQ(summary.find("\xc2\x85"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace ps

@@ -17,6 +17,60 @@ const char* kind_name(MaterialKind kind) {
   return "unknown";
 }
 
+// Bytes of the UTF-8 character starting at text[i], 0 when it is not one
+// (a stray continuation byte, a cut sequence, an overlong two-byte one).
+size_t utf8_length(const std::string& text, size_t i) {
+  const unsigned char c = (unsigned char)text[i];
+  const size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+  if (n == 0 || i + n > text.size() || (n == 2 && c < 0xc2)) return 0;
+  for (size_t k = 1; k < n; ++k)
+    if (((unsigned char)text[i + k] & 0xc0) != 0x80) return 0;
+  return n;
+}
+
+// Text from the file as it can be printed: control characters (ESC, BEL, CR,
+// LF, ...), DEL, C1 controls (U+0080-U+009F, which some terminals obey too)
+// and bytes that are not UTF-8 written C style, so that a name cannot
+// colour, ring or forge a line of the terminal; inside quotes, the quote and
+// the backslash too. Other UTF-8 stays as it is.
+std::string printable(const std::string& text, bool in_quotes) {
+  static const char* const kHex = "0123456789abcdef";
+  std::string out;
+  for (size_t i = 0; i < text.size();) {
+    const unsigned char c = (unsigned char)text[i];
+    const size_t n = utf8_length(text, i);
+    if (n == 2 && c == 0xc2 && (unsigned char)text[i + 1] < 0xa0) {  // U+0080-U+009F
+      out += "\\u00";
+      out += kHex[((unsigned char)text[i + 1] >> 4) & 0xf];
+      out += kHex[(unsigned char)text[i + 1] & 0xf];
+      i += 2;
+      continue;
+    }
+    if (n > 1) {
+      out.append(text, i, n);
+      i += n;
+      continue;
+    }
+    const char* named = c == '\n' ? "\\n" : c == '\r' ? "\\r" : c == '\t' ? "\\t" : nullptr;
+    if (in_quotes && (c == '"' || c == '\\')) {
+      out += '\\';
+      out += char(c);
+    } else if (named) {
+      out += named;
+    } else if (n == 0 || c < 0x20 || c == 0x7f) {
+      out += "\\x";
+      out += kHex[c >> 4];
+      out += kHex[c & 0xf];
+    } else {
+      out += char(c);
+    }
+    ++i;
+  }
+  return out;
+}
+
+std::string quoted(const std::string& name) { return "\"" + printable(name, true) + "\""; }
+
 std::string triple(double a, double b, double c) {
   std::ostringstream s;
   s << a << " " << b << " " << c;
@@ -57,7 +111,7 @@ void describe_materials(const Scene& scene, std::ostream& out) {
   out << "materials: " << scene.materials.size() << "\n";
   for (size_t i = 0; i < scene.materials.size(); ++i) {
     const Material& m = scene.materials[i];
-    out << "material " << i << ": \"" << m.name << "\" " << kind_name(m.kind);
+    out << "material " << i << ": " << quoted(m.name) << " " << kind_name(m.kind);
     if (m.kind == MaterialKind::Diffuse) out << ", albedo " << triple(m.albedo);
     if (m.kind == MaterialKind::Mirror) out << ", reflectance " << triple(m.albedo);
     if (m.kind == MaterialKind::Glass) out << ", ior " << m.ior;
@@ -77,7 +131,7 @@ void describe_cameras(const Scene& scene, std::ostream& out) {
       << " orthographic" << (scene.orthographic_cameras > 0 ? " (not supported)" : "") << "\n";
   for (size_t i = 0; i < scene.cameras.size(); ++i) {
     const Camera& c = scene.cameras[i];
-    out << "camera " << i << ": \"" << c.name << "\", position " << triple(c.position) << ", forward "
+    out << "camera " << i << ": " << quoted(c.name) << ", position " << triple(c.position) << ", forward "
         << triple(c.forward) << ", up " << triple(c.up) << ", yfov " << c.yfov * 180.0 / kPiD << " deg";
     if (c.aspect_ratio > 0)
       out << ", aspect ratio " << c.aspect_ratio << "\n";
@@ -90,13 +144,13 @@ void describe_cameras(const Scene& scene, std::ostream& out) {
 
 std::string describe_scene(const Scene& scene) {
   std::ostringstream out;
-  out << "file: " << scene.path << "\n";
+  out << "file: " << printable(scene.path, false) << "\n";
   describe_triangles(scene, out);
   describe_materials(scene, out);
   describe_emitters(scene, out);
   describe_cameras(scene, out);
   out << "warnings: " << scene.warnings.size() << "\n";
-  for (const std::string& w : scene.warnings) out << "warning: " << w << "\n";
+  for (const std::string& w : scene.warnings) out << "warning: " << printable(w, false) << "\n";
   return out.str();
 }
 
