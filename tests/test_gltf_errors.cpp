@@ -55,6 +55,11 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"position_not_vec3.gltf", "accessor 0 (POSITION) is VEC2 of FLOAT; positions must be VEC3 of FLOAT"},
         ErrorCase{"indices_not_multiple_of_3.gltf", "mesh 0 primitive 0 has 4 indices, not a multiple of 3"},
         ErrorCase{"sparse_index_out_of_range.gltf", "accessor 0's sparse index 5 (entry 0) is not below its count 3"},
+        // glTF 2.0 section 3.6.2.3: the indices MUST strictly increase (issue 26, defect 20).
+        ErrorCase{"sparse_indices_unsorted.gltf",
+                  "accessor 0's sparse indices must strictly increase: entry 1 is 1, after 2"},
+        ErrorCase{"sparse_indices_repeated.gltf",
+                  "accessor 0's sparse indices must strictly increase: entry 1 is 1, after 1"},
         ErrorCase{"dangling_node.gltf", "node 0 lists node 7, which does not exist"},
         ErrorCase{"dangling_camera.gltf", "node 1 refers to camera 3, which does not exist"},
         ErrorCase{"dangling_mesh.gltf", "node 0 refers to mesh 2, which does not exist"},

@@ -113,7 +113,26 @@ INSTANTIATE_TEST_SUITE_P(
                    "the file's extensions.KHR_lights_punctual (true) must be an object"},
         WrongValue{"\"yfov\":0.8", "\"yfov\":1e400", "camera 0's perspective.yfov (1e400) must be a number within"},
         WrongValue{"\"scenes\":[{\"nodes\":[0,1]}]", "\"scenes\":{\"nodes\":[0,1]}",
-                   "the file's scenes (an object) must be an array of objects"}),
+                   "the file's scenes (an object) must be an array of objects"},
+        // glTF's MUST rules tinygltf does not enforce (issue 26, defect 20).
+        // Duplicate names: these checks and tinygltf could read different
+        // values ("count": 6, "count": 3 gave 2 triangles).
+        WrongValue{"\"count\":3,", "\"count\":6,\"count\":3,",
+                   "accessor 0 has the member \"count\" twice; glTF requires the names in an object to be unique"},
+        WrongValue{"\"scene\":0,", "\"scene\":0,\"scene\":0,", "the file has the member \"scene\" twice"},
+        WrongValue{"\"asset\":{", "\"asset\":{\"extras\":{\"a\":1,\"b\":[],\"a\":2},",
+                   "the file's asset.extras has the member \"a\" twice"},
+        // A node has a matrix or TRS properties, not both (section 3.5.3).
+        WrongValue{"\"translation\":[0.25,0.25,2]",
+                   "\"matrix\":[1,0,0,0,0,1,0,0,0,0,1,0,0.25,0.25,2,1],\"translation\":[0.25,0.25,2]",
+                   "node 1 has both a matrix and a translation; glTF allows one or the other"},
+        WrongValue{"{\"mesh\":0}", "{\"mesh\":0,\"scale\":[1,1,1],\"matrix\":[1,0,0,0,0,1,0,0,0,0,1,0,0,0,0,1]}",
+                   "node 0 has both a matrix and a scale"},
+        // A skin that does not exist (tinygltf keeps the dangling index).
+        WrongValue{"{\"mesh\":0}", "{\"mesh\":0,\"skin\":3}",
+                   "node 0 refers to skin 3, which does not exist (the file has 0 skins)"},
+        WrongValue{"{\"mesh\":0}", "{\"mesh\":0,\"skin\":\"0\"}",
+                   "node 0's skin (a string) must be an integer from 0 to 2147483647"}),
     [](const ::testing::TestParamInfo<WrongValue>& info) { return "case" + std::to_string(info.index); });
 
 TEST(GltfJsonChecks, ExtrasAreApplicationDataAndNotChecked) {

@@ -182,12 +182,18 @@ void apply_sparse(const tinygltf::Model& model, int index, size_t element_size, 
     throw gltf_error(path, name + "'s sparse values read past the end of buffer view " +
                                std::to_string(sparse.values.bufferView));
 
+  uint32_t previous = 0;
   for (size_t k = 0; k < n; ++k) {
     uint32_t target = read_unsigned_le(indices.data + index_offset + k * index_size, index_size);
     if (target >= accessor.count)
       throw gltf_error(path, name + "'s sparse index " + std::to_string(target) + " (entry " +
                                  std::to_string(k) + ") is not below its count " +
                                  std::to_string(accessor.count));
+    // Section 3.6.2.3: strictly increasing, so each element is replaced once.
+    if (k > 0 && target <= previous)
+      throw gltf_error(path, name + "'s sparse indices must strictly increase: entry " + std::to_string(k) + " is " +
+                                 std::to_string(target) + ", after " + std::to_string(previous));
+    previous = target;
     std::memcpy(&out[size_t(target) * element_size], values.data + value_offset + k * element_size,
                 element_size);
   }

@@ -3,7 +3,8 @@
 // outside their buffer, elements past the end of their view, a byteStride
 // smaller than the element, offsets that are not multiples of the
 // component size, sparse
-// substitutions (section 3.6.2.3) with their own ranges, component types,
+// substitutions (section 3.6.2.3) with their own ranges and strictly
+// increasing indices, component types,
 // finite positions and index ranges. Every failure throws
 // InputError("<path>: ...") naming the accessor.
 #pragma once

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <string_view>
+#include <unordered_set>
 #include <vector>
 
 #include <tiny_gltf.h>
@@ -107,7 +109,7 @@ const std::vector<Rule> kMesh = {{"primitives", Expect::objects, &kPrimitive}};
 const std::vector<Rule> kNode = {{"camera", Expect::index},       {"mesh", Expect::index},
                                  {"children", Expect::indices},   {"matrix", Expect::numbers},
                                  {"translation", Expect::numbers}, {"rotation", Expect::numbers},
-                                 {"scale", Expect::numbers}};
+                                 {"scale", Expect::numbers},      {"skin", Expect::index}};
 const std::vector<Rule> kScene = {{"nodes", Expect::indices}};
 const std::vector<Rule> kPbr = {{"baseColorFactor", Expect::numbers}, {"metallicFactor", Expect::number},
                                 {"roughnessFactor", Expect::number}};
@@ -212,8 +214,19 @@ void check_members(const JsonValue& object, const std::vector<Rule>& rules, Json
 
 // Everywhere -------------------------------------------------------------------
 
+// Names within an object are unique, extras included: tinygltf keeps the
+// last of two, and a check reading the other would check another file.
+void check_unique_names(const JsonValue& object, const JsonPath& path, const std::string& file) {
+  std::unordered_set<std::string_view> names;
+  for (const std::string& key : object.keys)
+    if (!names.insert(key).second)
+      throw gltf_error(file, label(path) + " has the member \"" + key +
+                                 "\" twice; glTF requires the names in an object to be unique");
+}
+
 // Extensions (section 3.12) are objects of objects, wherever they appear
-// outside extras; numbers fit in a double. Depth is bounded by the parse.
+// outside extras; numbers fit in a double; names are unique. Depth is
+// bounded by the parse.
 void check_everywhere(const JsonValue& v, bool in_extras, JsonPath& path, const std::string& file) {
   using Kind = JsonValue::Kind;
   if (is(v, Kind::number) && !std::isfinite(v.number)) refuse(file, path, v, "a number within a double's range");
@@ -221,6 +234,7 @@ void check_everywhere(const JsonValue& v, bool in_extras, JsonPath& path, const 
       check_everywhere(e, in_extras, path, file);
     });
   if (!is(v, Kind::object)) return;
+  check_unique_names(v, path, file);
   for (size_t i = 0; i < v.items.size(); ++i) {
     const std::string& key = v.keys[i];
     const JsonValue& member = v.items[i];
@@ -278,6 +292,26 @@ void check_perspective_cameras(const JsonValue& root, const std::string& file) {
   });
 }
 
+// Section 3.5.3: a node's transform is its matrix or its translation,
+// rotation and scale, never both (tinygltf would take the matrix and
+// ignore the rest); its skin exists (tinygltf keeps a dangling index).
+void check_nodes(const JsonValue& root, const std::string& file) {
+  const JsonValue* skins = json_member(root, "skins");
+  const size_t skin_count = skins && is(*skins, JsonValue::Kind::array) ? skins->items.size() : 0;
+  for_each_object(root, "nodes", [&](const JsonValue& node, const JsonPath& path) {
+    if (json_member(node, "matrix")) {
+      for (const char* trs : {"translation", "rotation", "scale"})
+        if (json_member(node, trs))
+          throw gltf_error(file, label(path) + " has both a matrix and a " + trs + "; glTF allows one or the other");
+    }
+    const JsonValue* skin = json_member(node, "skin");
+    int64_t index = 0;
+    if (skin && json_integer_in(*skin, 0, kIntMax, &index) && uint64_t(index) >= skin_count)
+      throw gltf_error(file, label(path) + " refers to skin " + std::to_string(index) + ", which does not exist (the file has " +
+                                 std::to_string(skin_count) + (skin_count == 1 ? " skin)" : " skins)"));
+  });
+}
+
 }  // namespace
 
 void check_gltf_json(const JsonValue& root, const std::string& path) {
@@ -287,6 +321,7 @@ void check_gltf_json(const JsonValue& root, const std::string& path) {
   check_everywhere(root, false, at, path);
   check_data_uris(root, path);
   check_perspective_cameras(root, path);
+  check_nodes(root, path);
 }
 
 }  // namespace ps

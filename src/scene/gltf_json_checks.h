@@ -13,6 +13,11 @@
 //     reported as a failed decode quoting the whole base64 text.
 //   - a perspective camera without yfov would be reported as an
 //     "OrthographicCamera".
+//   - glTF's MUST rules tinygltf does not enforce: the names in an object
+//     are unique (tinygltf keeps the last of two, a check could read the
+//     other: `"count": 6, "count": 3`), extras included; a node has a
+//     matrix or translation / rotation / scale, not both; a node's skin
+//     exists. (Sparse indices strictly increasing: gltf_accessors.h.)
 // `extras` (application data, section 3.12) is not looked into. Throws
 // InputError("<path>: ...") naming the object ("accessor 3's byteOffset
 // (-12) must be a non-negative integer").
