@@ -12,7 +12,9 @@
 #include "cli/output_paths.h"
 #include "geometry/bvh.h"
 #include "io/photon_paths.h"
+#include "scene/emitters.h"
 #include "scene/gltf_reader.h"
+#include "scene/scene_scale.h"
 #include "sppm/photon_path.h"
 #include "sppm/uniform_photon_pass.h"
 #include "util/error.h"
@@ -62,8 +64,9 @@ int run_trace_photons(const Args& args) {
   check_outputs(inputs, outputs);
   Scene scene = read_gltf(scene_path);
   for (const std::string& w : scene.warnings) std::fprintf(stderr, "%s: warning: %s\n", scene_path.c_str(), w.c_str());
+  check_scene_scale(scene);
+  check_emitters(scene);  // a photon path starts on one
   EmitterTable emitters = build_emitter_table(scene);
-  if (emitters.empty()) throw InputError(scene_path + ": no emitter: a photon path starts on one");
 
   PrimarySamples samples;
   if (write_u > 0) {

@@ -9,6 +9,7 @@
 #include "geometry/trace_batch.h"
 #include "io/rays_hits.h"
 #include "scene/gltf_reader.h"
+#include "scene/scene_scale.h"
 #include "util/atomic_file.h"
 #include "util/json_writer.h"
 #include "util/timer.h"
@@ -21,7 +22,9 @@ int run_trace_rays(const Args& args) {
   check_outputs({{"the scene", args.positional[0]}, {"the rays file", args.positional[1]}}, outputs);
   Scene scene = read_gltf(args.positional[0]);
   for (const std::string& w : scene.warnings) std::fprintf(stderr, "%s: warning: %s\n", args.positional[0].c_str(), w.c_str());
+  check_scene_scale(scene);  // beyond it, a hit's t can overflow to +inf
   std::vector<Ray> rays = read_rays(args.positional[1]);
+  check_ray_origins(rays, args.positional[1]);
   Timer build_timer;
   Bvh bvh(scene.triangles, scene.degenerate);
   double build_seconds = build_timer.seconds();

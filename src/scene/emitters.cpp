@@ -1,10 +1,14 @@
 #include "scene/emitters.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
 
 #include "geometry/triangle_intersect.h"
 #include "geometry/triangle_sampling.h"
 #include "math/sampling.h"
+#include "util/error.h"
 
 namespace ps {
 
@@ -15,15 +19,34 @@ size_t EmitterTable::pick(double u) const {
   return std::min(i, cdf.size() - 1);
 }
 
+bool has_float_area(const Triangle& t) {
+  const Vec3 n = triangle_normal(t);
+  const Real n2 = dot(n, n);  // as triangle_area computes it
+  return n2 >= std::numeric_limits<Real>::min() && n2 <= std::numeric_limits<Real>::max();
+}
+
+namespace {
+
+bool emits(const Scene& scene, size_t t) {
+  return !scene.degenerate[t] && scene.materials[scene.material_of[t]].is_emitter();
+}
+
+// luminance(pi * A * L_e * sides), the table's selection weight.
+double emitter_power(const Material& m, double area) {
+  return (m.emission * (kPiD * area * emitting_sides(m))).luminance();
+}
+
+}  // namespace
+
 EmitterTable build_emitter_table(const Scene& scene) {
   EmitterTable table;
   table.entry_of.assign(scene.triangles.size(), -1);
   std::vector<double> power;
   for (size_t t = 0; t < scene.triangles.size(); ++t) {
+    if (!emits(scene, t) || !has_float_area(scene.triangles[t])) continue;
     const Material& m = scene.materials[scene.material_of[t]];
-    if (!m.is_emitter() || scene.degenerate[t]) continue;
     double area = triangle_area(scene.triangles[t]);
-    double p = (m.emission * (kPiD * area * emitting_sides(m))).luminance();
+    double p = emitter_power(m, area);
     if (!(p > 0)) continue;  // a black-luminance emitter would never be chosen
     table.entry_of[t] = int32_t(table.triangle.size());
     table.triangle.push_back(int32_t(t));
@@ -41,6 +64,30 @@ EmitterTable build_emitter_table(const Scene& scene) {
   }
   if (!table.cdf.empty()) table.cdf.back() = 1.0;
   return table;
+}
+
+void check_emitters(const Scene& scene) {
+  size_t emitting = 0;
+  for (size_t t = 0; t < scene.triangles.size(); ++t) {
+    if (!emits(scene, t)) continue;
+    ++emitting;
+    const Triangle& tri = scene.triangles[t];
+    if (has_float_area(tri)) continue;
+    const Vec3 n = triangle_normal(tri);
+    const double area = 0.5 * std::sqrt(double(n.x) * n.x + double(n.y) * n.y + double(n.z) * n.z);
+    char text[64];
+    std::snprintf(text, sizeof text, "%.3g m^2", area);
+    const bool small = area < 1;
+    throw InputError(scene.path + ": triangle " + std::to_string(t) + " (material \"" +
+                     scene.materials[scene.material_of[t]].name + "\") emits, but its area " + text + " is " +
+                     (small ? "below 5.4e-20" : "above 9.2e18") +
+                     " m^2, beyond what float computes (notes/formats.md, \"Scene scale\")");
+  }
+  if (emitting == 0)
+    throw InputError(scene.path + ": no emitter: no material with a nonzero emissiveFactor is used by any triangle");
+  if (build_emitter_table(scene).empty())
+    throw InputError(scene.path + ": no emitter: the emitting triangles' power (emission x pi x area) is 0 in double: "
+                                  "their emission is too faint to trace");
 }
 
 }  // namespace ps

@@ -29,8 +29,21 @@ struct EmitterTable {
   size_t pick(double u) const;
 };
 
-// Every non-degenerate triangle whose material emits. Empty when none does.
+// Every non-degenerate triangle whose material emits a nonzero power and
+// whose area float computes (has_float_area). Empty when none does.
 EmitterTable build_emitter_table(const Scene& scene);
+
+// Whether triangle_area's float arithmetic holds for t: |n|^2 (n =
+// triangle_normal) is a normal float, so area >= 5.4e-20 m^2 (below, the
+// area loses its bits, then is 0) and <= 9.2e18 m^2 (above, inf).
+bool has_float_area(const Triangle& t);
+
+// The one check of a scene's emitters, before any work (render,
+// trace-photons): throws InputError("<path>: ...") naming the first
+// emitting triangle without has_float_area, or, when the table would be
+// empty, "no emitter: ..." (no material emits, or every emitting
+// triangle's power underflows to 0).
+void check_emitters(const Scene& scene);
 
 // Sides an emitter radiates from: 1 (front only) or 2 (double-sided).
 inline int emitting_sides(const Material& m) { return m.double_sided ? 2 : 1; }

@@ -13,11 +13,13 @@
 #include <tiny_gltf.h>
 
 #include "scene/affine.h"
+#include "scene/emitters.h"
 #include "scene/gltf_accessors.h"
 #include "scene/gltf_error.h"
 #include "scene/gltf_load.h"
 #include "scene/gltf_materials.h"
 #include "scene/gltf_nodes.h"
+#include "scene/scene_scale.h"
 #include "util/one_line.h"
 
 namespace ps {
@@ -374,6 +376,7 @@ Scene read_gltf(const std::string& path) {
 }
 
 void check_renderable(const Scene& scene, int camera_index) {
+  check_scene_scale(scene);
   if (scene.cameras.empty()) {
     std::string reason = "no camera: the default scene has no perspective camera";
     if (scene.orthographic_cameras > 0)
@@ -384,11 +387,10 @@ void check_renderable(const Scene& scene, int camera_index) {
   if (camera_index < 0 || size_t(camera_index) >= scene.cameras.size())
     throw gltf_error(scene.path, "camera " + std::to_string(camera_index) + " does not exist (the scene has " +
                                      plural(scene.cameras.size(), "perspective camera", "perspective cameras") + ")");
-  bool emits = false;
-  for (size_t t = 0; t < scene.triangles.size() && !emits; ++t)
-    emits = !scene.degenerate[t] && scene.materials[scene.material_of[t]].is_emitter();
-  if (!emits)
-    throw gltf_error(scene.path, "no emitter: no material with a nonzero emissiveFactor is used by any triangle");
+  const std::string far = coordinate_problem("camera " + std::to_string(camera_index) + "'s position",
+                                             scene.cameras[size_t(camera_index)].position);
+  if (!far.empty()) throw gltf_error(scene.path, far);
+  check_emitters(scene);
 }
 
 }  // namespace ps

@@ -20,8 +20,10 @@ namespace ps {
 // geometry-only commands accept a scene without camera or emitter.
 Scene read_gltf(const std::string& path);
 
-// What rendering needs on top: the camera `camera_index` exists and is
-// perspective, and some triangle emits. Throws InputError with the reason
+// What rendering needs on top: the scene's size within the range float
+// renders right (scene/scene_scale.h), the camera `camera_index` exists, is
+// perspective and lies within that range, and the emitters pass
+// check_emitters (scene/emitters.h). Throws InputError with the reason
 // ("<path>: no camera ...", "<path>: no emitter ...").
 void check_renderable(const Scene& scene, int camera_index);
 

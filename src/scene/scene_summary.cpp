@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "scene/emitters.h"
+#include "scene/scene_scale.h"
 
 namespace ps {
 namespace {
@@ -149,8 +150,12 @@ std::string describe_scene(const Scene& scene) {
   describe_materials(scene, out);
   describe_emitters(scene, out);
   describe_cameras(scene, out);
-  out << "warnings: " << scene.warnings.size() << "\n";
-  for (const std::string& w : scene.warnings) out << "warning: " << printable(w, false) << "\n";
+  // A scale beyond the range is a warning here: info reads what render refuses.
+  std::vector<std::string> warnings = scene.warnings;
+  const std::string scale = scene_scale_problem(scene);
+  if (!scale.empty()) warnings.push_back(scale);
+  out << "warnings: " << warnings.size() << "\n";
+  for (const std::string& w : warnings) out << "warning: " << printable(w, false) << "\n";
   return out.str();
 }
 

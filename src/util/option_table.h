@@ -113,7 +113,8 @@ inline constexpr Option photons = integer_option("--photons", "N", 50000, 1, dou
 inline constexpr Option alpha = real_option("--alpha", "A", 0.7, 1e-6, 1, kSppmMethods,
                                             "alpha of Eq. (1), (2), (13) (paper: 0.7)");
 // A radius below 1e-15 m is finer than the float spacing of the coordinates
-// of a scene 1e-8 m across: it could gather nothing; below 1e-162, R^2
+// of a scene 1e-8 m across, the smallest photonshoot renders (kMinSceneSize,
+// scene/scene_scale.h): it could gather nothing; below 1e-162, R^2
 // underflows to 0 in the radiance estimate (a NaN image).
 inline constexpr double kSmallestRadius = 1e-15;
 inline constexpr Option radius = or_zero_for_automatic(
