@@ -45,7 +45,8 @@ INSTANTIATE_TEST_SUITE_P(
     testing::Values(
         ErrorCase{"no_such_file.gltf", "cannot open file: No such file or directory"},
         ErrorCase{"malformed_json.gltf", "JSON parse error: unexpected end of the text: expected ',' or ']' in an array at line 2, column 1"},
-        ErrorCase{"missing_buffer_file.gltf", "File not found : missing_buffer_file.bin"},
+        ErrorCase{"missing_buffer_file.gltf",
+                  "buffer 0's file missing_buffer_file.bin: cannot open file: No such file or directory"},
         ErrorCase{"accessor_past_view.gltf", "accessor 0 reads past the end of buffer view 0"},
         ErrorCase{"view_past_buffer.gltf", "buffer view 0 (bytes 0 to 0 + 48) lies outside buffer 0 (36 bytes)"},
         ErrorCase{"index_beyond_vertices.gltf", "accessor 1, element 2: index 3 is not below the vertex count 3"},

@@ -196,14 +196,16 @@ TEST(GltfMessages, AWrongByteLengthOfAMegabyteDataUriIsOneShortLine) {
       << message;
 }
 
-TEST(GltfMessages, ATinygltfMessageQuotingAHugeUriIsCut) {
+// The uri is quoted shortened, so the problem after it is still seen.
+TEST(GltfMessages, AMessageQuotingAHugeUriIsOneShortLineEndingInTheProblem) {
   std::string dir = scratch_dir("gltf-long-missing");
   std::string name(5000, 'x');
   std::string text = replaced(triangle_gltf(), "\"data:application/octet-stream;base64,", "\"" + name + ".bin#");
   std::string message = read_error(dir, "t.gltf", text);
   expect_one_bounded_line(message, dir + "/t.gltf");
-  EXPECT_NE(message.find("File not found"), std::string::npos) << message;
-  EXPECT_EQ(message.substr(message.size() - 3), "...") << message;
+  EXPECT_NE(message.find("buffer 0's file " + name.substr(0, 60) + "...: cannot open file: File name too long"),
+            std::string::npos)
+      << message;
 }
 
 TEST(GltfMessages, ANameHoldingNewlinesStaysOnOneLine) {
@@ -243,7 +245,7 @@ TEST(GltfInputs, ABufferUriNamingADirectoryIsRefused) {
                               "\"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA\"",
                               "\"data.bin\"");
   std::string message = read_error(dir, "t.gltf", text);
-  EXPECT_NE(message.find("data.bin : is a directory, not a regular file"), std::string::npos) << message;
+  EXPECT_NE(message.find("buffer 0's file data.bin: is a directory, not a regular file"), std::string::npos) << message;
 }
 
 }  // namespace

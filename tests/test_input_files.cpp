@@ -21,6 +21,7 @@ namespace ps {
 namespace {
 
 using testing::line_count;
+using testing::read_file_bytes;
 using testing::replaced;
 using testing::run_for_stderr;
 using testing::StderrRun;
@@ -119,7 +120,7 @@ TEST(InputFileCli, ABufferFileThatIsAFifoIsRefused) {
                                    "\"a_fifo\""));
   StderrRun r = run_for_stderr("info " + scene);
   EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_NE(r.err.find("a_fifo : is a FIFO (named pipe), not a regular file"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("buffer 0's file a_fifo: is a FIFO (named pipe), not a regular file"), std::string::npos) << r.err;
 }
 
 // Running out of memory --------------------------------------------------------
@@ -142,12 +143,117 @@ TEST(InputFileCli, OutOfMemoryNamesTheFileAndTheSize) {
                               "{\"componentType\":5126,\"count\":67108864,\"type\":\"VEC3\",\"sparse\":{\"count\":1,"
                               "\"indices\":{\"bufferView\":0,\"componentType\":5121},\"values\":{\"bufferView\":0}}}");
   write_file_bytes(scene, replaced(text, "\"byteLength\":36}]", "\"byteLength\":12}]"));
-  StderrRun r = run_for_stderr("info " + scene, "ulimit -v 400000; ");
+  // 2^26 positions are 22369621 triangles, more than the default --max-triangles.
+  StderrRun r = run_for_stderr("info " + scene + " --max-triangles 30000000", "ulimit -v 400000; ");
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_NE(r.err.find(scene + ": out of memory for accessor 0's 67108864 elements (805306368 bytes)"),
             std::string::npos)
       << r.err;
   EXPECT_EQ(line_count(r.err), 1) << r.err;
+}
+
+// Memory bounds (issue 26, defect 23) -------------------------------------------
+
+// A scene of `nodes` nodes placing one mesh whose POSITION accessor has
+// `count` elements and no buffer view (zeros, section 3.6.2.3), and a camera.
+std::string nodes_placing_one_zero_mesh(int nodes, uint64_t count) {
+  std::string list, placed;
+  for (int i = 0; i < nodes; ++i) {
+    list += (i ? "," : "") + std::to_string(i);
+    placed += std::string(i ? "," : "") + "{\"mesh\":0}";
+  }
+  return "{\"asset\":{\"version\":\"2.0\"},\"scene\":0,\"scenes\":[{\"nodes\":[" + list + "," + std::to_string(nodes) +
+         "]}],\"nodes\":[" + placed + ",{\"camera\":0,\"translation\":[0,0,2]}],"
+         "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0},\"material\":0}]}],"
+         "\"accessors\":[{\"componentType\":5126,\"count\":" + std::to_string(count) + ",\"type\":\"VEC3\"}],"
+         "\"materials\":[{\"emissiveFactor\":[1,1,1]}],"
+         "\"cameras\":[{\"type\":\"perspective\",\"perspective\":{\"yfov\":0.8,\"znear\":0.01}}]}";
+}
+
+// One zero accessor of 2^26 - 1 positions placed by 64 nodes: 1,431,655,744
+// triangles from a 2.7 KB file, about 44 GB to build. The triangles are
+// now counted before any accessor is read and the scene refused, exit 2,
+// with the number; the old reader set out to build them (under a 2 GB
+// address space: out of memory, exit 1).
+TEST(SceneMemory, ASceneOfMoreTrianglesThanTheLimitIsRefusedBeforeItIsRead) {
+  if (kAddressSanitizer) GTEST_SKIP() << "ulimit -v cannot be used under AddressSanitizer";
+  std::string dir = scratch_dir("memory-triangles");
+  std::string scene = dir + "/many.gltf";
+  write_file_bytes(scene, nodes_placing_one_zero_mesh(64, 67108863));
+  EXPECT_LT(std::filesystem::file_size(scene), 2800u);
+  for (const std::string& command : {"info " + scene, "render " + scene + " --method eyelight --out " + dir + "/x.exr",
+                                     "render " + scene + " --method pt --max-triangles 1431655743 --out " + dir + "/x.exr"}) {
+    StderrRun r = run_for_stderr(command, "ulimit -v 2000000; ");
+    EXPECT_EQ(r.status, 2) << command << "\n" << r.err;
+    EXPECT_NE(r.err.find(scene + ": the scene has 1431655744 triangles, more than --max-triangles "), std::string::npos)
+        << r.err;
+    EXPECT_EQ(line_count(r.err), 1) << r.err;
+  }
+}
+
+// The limit is exact, and every command that reads a scene takes it.
+TEST(SceneMemory, TheTriangleLimitIsExactAndEveryCommandTakesIt) {
+  std::string dir = scratch_dir("memory-limit");
+  std::string scene = dir + "/sixty_four.gltf";
+  write_file_bytes(scene, nodes_placing_one_zero_mesh(64, 3));  // 64 degenerate triangles
+  write_file_bytes(dir + "/in.rays", "");
+  StderrRun fits = run_for_stderr("info " + scene + " --max-triangles 64");
+  EXPECT_EQ(fits.status, 0) << fits.err;
+  const std::string more = scene + ": the scene has 64 triangles, more than --max-triangles 63";
+  expect_refused(run_for_stderr("info " + scene + " --max-triangles 63"), scene, "the scene has 64 triangles");
+  for (const std::string& command :
+       {"render " + scene + " --method eyelight --max-triangles 63 --out " + dir + "/x.exr",
+        "trace-rays " + scene + " " + dir + "/in.rays " + dir + "/out.hits --max-triangles 63",
+        "trace-photons " + scene + " " + dir + "/in.u " + dir + "/out.photons --write-u 1 --max-triangles 63"}) {
+    StderrRun r = run_for_stderr(command);
+    EXPECT_EQ(r.status, 2) << command << "\n" << r.err;
+    EXPECT_NE(r.err.find(more), std::string::npos) << command << "\n" << r.err;
+  }
+}
+
+// A buffer naming a 2 GB file (sparse on disk) whose byteLength says 36:
+// the old reader read the 2 GB whole before tinygltf compared the sizes
+// (under a 1 GB address space: out of memory). The size is checked first.
+TEST(SceneMemory, ABufferFileOfAnotherSizeIsRefusedBeforeItIsRead) {
+  if (kAddressSanitizer) GTEST_SKIP() << "ulimit -v cannot be used under AddressSanitizer";
+  std::string dir = scratch_dir("memory-buffer-size");
+  write_file_bytes(dir + "/big.bin", "");
+  std::filesystem::resize_file(dir + "/big.bin", uint64_t(1) << 31);
+  std::string scene = dir + "/t.gltf";
+  write_file_bytes(scene, replaced(triangle_gltf(),
+                                   "\"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA\"",
+                                   "\"big.bin\""));
+  expect_refused(run_for_stderr("info " + scene, "ulimit -v 1000000; "), scene,
+                 "buffer 0's file big.bin holds 2147483648 bytes, but its byteLength is 36");
+}
+
+// 200 buffers no accessor uses, each naming one 20 MB file: the old reader
+// read the file 200 times and kept each copy (4 GB; under a 1 GB address
+// space, out of memory). Only the buffers accessors use are read now.
+TEST(SceneMemory, BuffersNoAccessorUsesAreNotRead) {
+  if (kAddressSanitizer) GTEST_SKIP() << "ulimit -v cannot be used under AddressSanitizer";
+  std::string dir = scratch_dir("memory-unused-buffers");
+  write_file_bytes(dir + "/unused.bin", "");
+  std::filesystem::resize_file(dir + "/unused.bin", 20u << 20);
+  std::string buffers = "{\"byteLength\":36,\"uri\":\"data:application/octet-stream;base64,"
+                        "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA\"}";
+  for (int i = 0; i < 200; ++i) buffers += ",{\"byteLength\":20971520,\"uri\":\"unused.bin\"}";
+  std::string scene = dir + "/t.gltf";
+  write_file_bytes(scene, replaced(triangle_gltf(),
+                                   "{\"byteLength\":36,\"uri\":\"data:application/octet-stream;base64,"
+                                   "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA\"}",
+                                   buffers));
+  StderrRun r = run_for_stderr("info " + scene, "ulimit -v 1000000; ");
+  EXPECT_EQ(r.status, 0) << r.err;
+  // A used buffer in a file is read, and its bytes are the triangle's.
+  write_file_bytes(dir + "/used.bin", std::string("\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x80\x3f\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x80\x3f\0\0\0\0", 36));
+  write_file_bytes(dir + "/u.gltf", replaced(replaced(read_file_bytes(scene), "\"uri\":\"data:application/octet-stream;base64,"
+                                                                              "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA\"",
+                                                      "\"uri\":\"used.bin\""),
+                                             "{\"byteLength\":20971520,\"uri\":\"unused.bin\"}", "{\"byteLength\":5,\"uri\":\"nowhere.bin\"}"));
+  testing::CliResult info = testing::run_cli("info " + dir + "/u.gltf");
+  EXPECT_EQ(info.status, 0) << info.output;
+  EXPECT_NE(info.output.find("bounds max: 1 1 0\n"), std::string::npos) << info.output;
 }
 
 }  // namespace

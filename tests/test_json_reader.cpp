@@ -46,6 +46,23 @@ TEST(JsonReader, EscapedMemberNamesAreDecoded) {
   ASSERT_NE(json_member(r.root, "byteOffset"), nullptr);
 }
 
+// Each value knows the bytes it was read from, so that a caller can
+// replace one in the text (the glTF loader does, for buffers it reads
+// itself: scene/gltf_load.h).
+TEST(JsonReader, EachValueKnowsWhereItLiesInTheText) {
+  const std::string text = " {\"uri\" : \"a\\\"b.bin\" ,\"n\":[ 12, {}, -0.5e1 ]}\n";
+  JsonParseResult r = parse(text);
+  ASSERT_TRUE(r.ok) << r.error;
+  auto bytes = [&](const JsonValue& v) { return text.substr(v.begin, v.end - v.begin); };
+  EXPECT_EQ(bytes(r.root), text.substr(1, text.size() - 2));
+  EXPECT_EQ(bytes(*json_member(r.root, "uri")), "\"a\\\"b.bin\"");
+  const JsonValue& n = *json_member(r.root, "n");
+  EXPECT_EQ(bytes(n), "[ 12, {}, -0.5e1 ]");
+  EXPECT_EQ(bytes(n.items[0]), "12");
+  EXPECT_EQ(bytes(n.items[1]), "{}");
+  EXPECT_EQ(bytes(n.items[2]), "-0.5e1");
+}
+
 TEST(JsonReader, TheLastOfTwoMembersOfOneNameCounts) {
   JsonParseResult r = parse(R"({"k": 1, "k": 2})");
   ASSERT_TRUE(r.ok) << r.error;

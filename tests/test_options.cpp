@@ -165,8 +165,8 @@ TEST(Options, HeaderAndStatsRecordExactlyTheOptionsTheMethodReads) {
   const std::set<std::string> all = {"method", "spp", "iterations", "seconds", "photons", "alpha", "radius",
                                      "radius-rule", "reference", "dump", "exchange", "normalization", "rapt-share", "paper", "initial-state",
                                      "preprocess-passes", "visibility-radius", "delta", "k", "rho-mid", "median-window",
-                                     "width", "height", "seed", "max-depth", "camera", "out", "exposure", "stats", "quiet"};
-  const std::set<std::string> every = {"method", "width", "height", "camera", "out", "exposure", "stats"};
+                                     "width", "height", "seed", "max-depth", "camera", "max-triangles", "out", "exposure", "stats", "quiet"};
+  const std::set<std::string> every = {"method", "width", "height", "camera", "max-triangles", "out", "exposure", "stats"};
   std::set<std::string> tracing = every;
   tracing.insert({"seed", "max-depth", "quiet"});
   std::set<std::string> pt = tracing, ups = tracing;

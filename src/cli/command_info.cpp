@@ -8,7 +8,7 @@
 namespace ps {
 
 int run_info(const Args& args) {
-  Scene scene = read_gltf(args.positional[0]);
+  Scene scene = read_gltf(args.positional[0], uint64_t(args.integer(option::max_triangles)));
   std::fputs(describe_scene(scene).c_str(), stdout);
   return 0;
 }

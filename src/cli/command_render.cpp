@@ -200,7 +200,7 @@ int run_render(const Args& args) {
   const std::string note = bias_note(args);
 
   Timer total;
-  Scene scene = read_gltf(scene_path);
+  Scene scene = read_gltf(scene_path, uint64_t(args.integer(option::max_triangles)));
   for (const std::string& w : scene.warnings) std::fprintf(stderr, "%s: warning: %s\n", scene_path.c_str(), w.c_str());
   check_renderable(scene, camera_index);
 

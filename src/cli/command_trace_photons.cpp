@@ -62,7 +62,7 @@ int run_trace_photons(const Args& args) {
   std::vector<NamedPath> inputs = {{"the scene", scene_path}};
   (write_u > 0 ? outputs : inputs).push_back({"the primary-sample file", u_path});
   check_outputs(inputs, outputs);
-  Scene scene = read_gltf(scene_path);
+  Scene scene = read_gltf(scene_path, uint64_t(args.integer(option::max_triangles)));
   for (const std::string& w : scene.warnings) std::fprintf(stderr, "%s: warning: %s\n", scene_path.c_str(), w.c_str());
   check_scene_scale(scene);
   check_emitters(scene);  // a photon path starts on one

@@ -20,7 +20,7 @@ int run_trace_rays(const Args& args) {
   std::vector<NamedPath> outputs = {{"the hits file", args.positional[2]}};
   if (args.has(option::stats)) outputs.push_back({"--stats", args.text(option::stats)});
   check_outputs({{"the scene", args.positional[0]}, {"the rays file", args.positional[1]}}, outputs);
-  Scene scene = read_gltf(args.positional[0]);
+  Scene scene = read_gltf(args.positional[0], uint64_t(args.integer(option::max_triangles)));
   for (const std::string& w : scene.warnings) std::fprintf(stderr, "%s: warning: %s\n", args.positional[0].c_str(), w.c_str());
   check_scene_scale(scene);  // beyond it, a hit's t can overflow to +inf
   std::vector<Ray> rays = read_rays(args.positional[1]);

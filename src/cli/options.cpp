@@ -169,7 +169,7 @@ std::string usage_line(const std::string& command) {
   if (command == "trace-photons")
     return "photonshoot trace-photons SCENE.gltf IN.u OUT.photons [options]";
   if (command == "compare") return "photonshoot compare REFERENCE.exr TEST.exr [options]";
-  if (command == "info") return "photonshoot info SCENE.gltf";
+  if (command == "info") return "photonshoot info SCENE.gltf [options]";
   return "photonshoot COMMAND ...";
 }
 

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <new>
 
+#include "scene/gltf_buffers.h"
 #include "scene/gltf_error.h"
 #include "scene/gltf_json_checks.h"
 #include "util/error.h"
@@ -59,28 +60,41 @@ bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, in
   return true;
 }
 
-// tinygltf's file callbacks, reading regular files only. Its default
-// FileExists opens the file, which blocks on a FIFO.
+// tinygltf's file callbacks. Its default FileExists opens the file, which
+// blocks on a FIFO. Buffer files never reach tinygltf (gltf_buffers.h), so
+// what it asks to read is an image file, which skip_image never decodes:
+// it gets one byte without the file being opened.
 bool file_exists(const std::string& path, void*) {
   struct stat st {};
   return stat(path.c_str(), &st) == 0;
 }
 
-bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
-  std::string problem = input_file_problem(path);
-  try {
-    if (problem.empty()) *out = read_input_file(path);
-  } catch (const InputError& e) {
-    problem = e.what();
-    if (problem.rfind(path + ": ", 0) == 0) problem.erase(0, path.size() + 2);
-  }
-  if (problem.empty()) return true;
-  if (err) *err += problem;  // tinygltf adds "File read error : <path> : "
-  return false;
+bool skip_file(std::vector<unsigned char>* out, std::string*, const std::string&, void*) {
+  out->assign(1, 0);
+  return true;
 }
 
-tinygltf::FsCallbacks regular_file_callbacks() {
-  return {file_exists, tinygltf::ExpandFilePath, read_whole_file, tinygltf::WriteWholeFile, nullptr};
+tinygltf::FsCallbacks no_file_callbacks() {
+  return {file_exists, tinygltf::ExpandFilePath, skip_file, tinygltf::WriteWholeFile, nullptr};
+}
+
+void append_u32_le(std::vector<unsigned char>& out, uint32_t v) {
+  for (int b = 0; b < 4; ++b) out.push_back((unsigned char)(v >> (8 * b)));
+}
+
+// The .glb `bytes` with its JSON chunk replaced by `json` (padded with
+// spaces to a multiple of 4, section 4.4.3) and every later chunk kept.
+std::vector<unsigned char> glb_with_json(const std::vector<unsigned char>& bytes, const JsonText& old_json,
+                                         std::string json) {
+  while (json.size() % 4 != 0) json += ' ';
+  const size_t rest = size_t(old_json.data - reinterpret_cast<const char*>(bytes.data())) + old_json.size;
+  std::vector<unsigned char> out(bytes.begin(), bytes.begin() + 8);  // magic, version
+  append_u32_le(out, uint32_t(20 + json.size() + (bytes.size() - rest)));
+  append_u32_le(out, uint32_t(json.size()));
+  out.insert(out.end(), bytes.begin() + 16, bytes.begin() + 20);  // the chunk type "JSON"
+  out.insert(out.end(), json.begin(), json.end());
+  out.insert(out.end(), bytes.begin() + long(rest), bytes.end());
+  return out;
 }
 
 std::string first_line(const std::string& text) { return one_line(text.substr(0, text.find('\n'))); }
@@ -98,30 +112,45 @@ void append_lines(const std::string& text, std::vector<std::string>& out) {
 }  // namespace
 
 tinygltf::Model load_gltf_model(const std::string& path, std::vector<std::string>& warnings) {
+  // tinygltf takes the length as an unsigned int: checked before reading.
+  struct stat st {};
+  if (stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) && uint64_t(st.st_size) > UINT32_MAX)
+    throw gltf_error(path, "the file's " + std::to_string(uint64_t(st.st_size)) +
+                               " bytes are more than the 4 GiB tinygltf reads");
   std::vector<unsigned char> bytes = read_input_file(path);
-  // tinygltf takes the length as an unsigned int.
-  if (bytes.size() > UINT32_MAX)
+  if (bytes.size() > UINT32_MAX)  // it grew since stat
     throw gltf_error(path, "the file's " + std::to_string(bytes.size()) +
                                " bytes are more than the 4 GiB tinygltf reads");
   const bool binary = is_binary_gltf(path);
   JsonText text = json_text(bytes, binary);
+  std::vector<ExternalBuffer> buffer_files;
+  std::string ascii;  // a .gltf's text as tinygltf reads it
   if (text.data) {
     JsonParseResult json = parse_json(text.data, text.size, kMaxJsonDepth);
     if (!json.ok) throw gltf_error(path, "JSON parse error: " + json.error);
     check_gltf_json(json.root, path);
+    buffer_files = external_buffers(json.root);
+  }
+  if (!buffer_files.empty()) {
+    const std::string json = without_buffer_files(std::string(text.data, text.size), buffer_files);
+    if (binary) {
+      bytes = glb_with_json(bytes, text, json);
+    } else {
+      ascii = json;
+      text = {ascii.data(), ascii.size()};
+    }
   }
 
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skip_image, nullptr);
-  loader.SetFsCallbacks(regular_file_callbacks());
+  loader.SetFsCallbacks(no_file_callbacks());
   tinygltf::Model model;
   std::string err, warn;
   bool loaded = false;
   const std::string base_dir = base_directory(path);
-  const unsigned size = unsigned(bytes.size());
   try {
-    loaded = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), size, base_dir)
-                    : loader.LoadASCIIFromString(&model, &err, &warn, text.data, size, base_dir);
+    loaded = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), unsigned(bytes.size()), base_dir)
+                    : loader.LoadASCIIFromString(&model, &err, &warn, text.data, unsigned(text.size), base_dir);
   } catch (const RunError&) {
     throw;
   } catch (const std::bad_alloc&) {
@@ -135,6 +164,7 @@ tinygltf::Model load_gltf_model(const std::string& path, std::vector<std::string
   if (!loaded || !err.empty())
     throw gltf_error(path, err.empty() ? "tinygltf could not read the file" : first_line(err));
   append_lines(warn, warnings);
+  read_buffer_files(buffer_files, path, model);
   return model;
 }
 

@@ -1,6 +1,8 @@
 // A .gltf or .glb file into tinygltf's model, guarded where tinygltf is not:
-//   - the file, and every buffer or image file it names, is read only when
-//     it is a regular file (util/input_file.h);
+//   - the file is read only when it is a regular file (util/input_file.h),
+//     its size checked first; tinygltf reads no buffer or image file: the
+//     buffer files accessors use are read here, size first, the others and
+//     images never (scene/gltf_buffers.h);
 //   - its JSON (the whole .gltf, the JSON chunk of a .glb) is parsed first,
 //     refusing nesting deeper than kMaxJsonDepth, which real files never
 //     come near (tinygltf's recursion overflows the stack at about 20,000),

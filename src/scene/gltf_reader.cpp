@@ -294,10 +294,11 @@ std::string reached_twice(const std::vector<int>& parent_of, int node, int via, 
 }
 
 // Depth first, pre-order, roots and children in the order listed
-// (notes/formats.md, "Rays and hits"). An explicit stack, so a deep
-// hierarchy cannot overflow the call stack; each node is visited at most
-// once, so a cycle ends in an error rather than a hang.
-void walk_scene(SceneBuilder& b, int scene_index) {
+// (notes/formats.md, "Rays and hits"), visit(node, world) at each node. An
+// explicit stack, so a deep hierarchy cannot overflow the call stack; each
+// node is visited at most once, so a cycle ends in an error rather than a hang.
+template <class Visit>
+void walk_scene(const SceneBuilder& b, int scene_index, Visit&& visit) {
   struct Pending {
     int node;
     int parent;  // -1 for a root
@@ -324,11 +325,32 @@ void walk_scene(SceneBuilder& b, int scene_index) {
     const tinygltf::Node& node = nodes[size_t(p.node)];
     Affine world = compose(p.parent_world, node_local_transform(node, p.node, b.path));
     if (!is_finite(world)) throw gltf_error(b.path, node_name(p.node) + "'s world transform is not finite");
-    if (node.mesh != -1) add_mesh(b, p.node, world);
-    if (node.camera != -1) add_camera(b, p.node, world);
+    visit(p.node, world);
     for (auto it = node.children.rbegin(); it != node.children.rend(); ++it)
       stack.push_back({*it, p.node, world});
   }
+}
+
+// The triangles the walk would make, from the accessors' counts alone (no
+// accessor read): what a primitive does not say, or says wrong, counts 0
+// here and is refused by the walk that reads it.
+uint64_t count_triangles(const SceneBuilder& b, int scene_index) {
+  const tinygltf::Model& m = b.model;
+  auto count_of = [&](int accessor) {
+    return accessor >= 0 && size_t(accessor) < m.accessors.size() ? uint64_t(m.accessors[size_t(accessor)].count) : 0;
+  };
+  uint64_t total = 0;
+  walk_scene(b, scene_index, [&](int node, const Affine&) {
+    const int mesh = m.nodes[size_t(node)].mesh;
+    if (mesh < 0 || size_t(mesh) >= m.meshes.size()) return;
+    for (const tinygltf::Primitive& primitive : m.meshes[size_t(mesh)].primitives) {
+      if (primitive.mode != TINYGLTF_MODE_TRIANGLES) continue;
+      auto position = primitive.attributes.find("POSITION");
+      if (position == primitive.attributes.end()) continue;
+      total += (primitive.indices != -1 ? count_of(primitive.indices) : count_of(position->second)) / 3;
+    }
+  });
+  return total;
 }
 
 // Warnings that count ------------------------------------------------------
@@ -353,7 +375,7 @@ void add_summary_warnings(SceneBuilder& b) {
 
 }  // namespace
 
-Scene read_gltf(const std::string& path) {
+Scene read_gltf(const std::string& path, uint64_t max_triangles) {
   Scene scene;
   scene.path = path;
   try {
@@ -363,7 +385,18 @@ Scene read_gltf(const std::string& path) {
 
     SceneBuilder builder(model, scene);
     int scene_index = default_scene_index(model, path, scene.warnings);
-    if (scene_index >= 0) walk_scene(builder, scene_index);
+    if (scene_index >= 0) {
+      // Counted first: a small file can place a large accessor many times.
+      const uint64_t triangles = count_triangles(builder, scene_index);
+      if (triangles > max_triangles)
+        throw gltf_error(path, "the scene has " + std::to_string(triangles) + " triangles, more than --max-triangles " +
+                                   std::to_string(max_triangles) + " (about 220 bytes each to read and trace; raise "
+                                   "the limit if the memory is there)");
+      walk_scene(builder, scene_index, [&](int node, const Affine& world) {
+        if (model.nodes[size_t(node)].mesh != -1) add_mesh(builder, node, world);
+        if (model.nodes[size_t(node)].camera != -1) add_camera(builder, node, world);
+      });
+    }
     add_summary_warnings(builder);
   } catch (const std::bad_alloc&) {
     struct stat st {};

@@ -8,17 +8,23 @@
 // files that are not regular) in scene/gltf_load.h.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "scene/scene.h"
+#include "util/option_table.h"
 
 namespace ps {
 
 // Reads a .gltf or .glb file. Throws InputError("<path>: <problem>"), one
-// line, on anything malformed or unsupported, and RunError("<path>: out of
-// memory ...") naming the file's size when it does not fit in memory;
-// geometry-only commands accept a scene without camera or emitter.
-Scene read_gltf(const std::string& path);
+// line, on anything malformed or unsupported, or when the default scene
+// has more than max_triangles triangles (counted from the accessors'
+// counts before any accessor is read: "the scene has N triangles, more
+// than --max-triangles M"), and RunError("<path>: out of memory ...")
+// naming the file's size when it does not fit in memory; geometry-only
+// commands accept a scene without camera or emitter.
+Scene read_gltf(const std::string& path,
+                uint64_t max_triangles = option_default<uint64_t>(option::max_triangles));
 
 // What rendering needs on top: the scene's size within the range float
 // renders right (scene/scene_scale.h), the camera `camera_index` exists, is

@@ -202,9 +202,8 @@ void read_object(Cursor& c, int depth, JsonValue& v) {
   } while (!container_closes(c, '}', "an object"));
 }
 
-// `depth`: arrays and objects around this value.
-void read_value(Cursor& c, int depth, JsonValue& v) {
-  skip_whitespace(c);
+// `depth`: arrays and objects around this value; c at its first byte.
+void read_value_here(Cursor& c, int depth, JsonValue& v) {
   char ch = peek(c);
   switch (ch) {
     case '{': read_object(c, depth + 1, v); return;
@@ -232,6 +231,13 @@ void read_value(Cursor& c, int depth, JsonValue& v) {
       }
       fail(c, "expected a value");
   }
+}
+
+void read_value(Cursor& c, int depth, JsonValue& v) {
+  skip_whitespace(c);
+  v.begin = c.pos;
+  read_value_here(c, depth, v);
+  v.end = c.pos;
 }
 
 std::string where(const char* text, size_t size, size_t offset) {

@@ -27,6 +27,7 @@ struct JsonValue {
   std::string text;               // strings: the decoded value; numbers: the literal as written
   std::vector<std::string> keys;  // objects: member names in file order
   std::vector<JsonValue> items;   // arrays: the elements; objects: the values of `keys`
+  size_t begin = 0, end = 0;      // where the value lies in the parsed text: bytes [begin, end)
 };
 
 struct JsonParseResult {

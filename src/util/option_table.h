@@ -175,6 +175,13 @@ inline constexpr Option max_depth = with_commands(
     "render trace-photons");
 inline constexpr Option camera = integer_option("--camera", "N", 0, 0, 1 << 20, kEveryMethod,
                                                 "perspective camera of the scene, in node order");
+// Every command that reads a scene checks its triangles against this
+// before it reads any accessor (scene/gltf_reader.h): about 220 bytes each
+// to read and trace (notes/formats.md, "Scenes"), 3.7 GB at the default.
+inline constexpr Option max_triangles = with_commands(
+    integer_option("--max-triangles", "N", 1 << 24, 1, 2147483647, kEveryMethod,
+                   "refuse a scene of more triangles, before reading its geometry (about 220 bytes each)"),
+    "render trace-rays trace-photons info");
 inline constexpr Option out = text_option("--out", "FILE.exr", "out/render.exr", kEveryMethod, "render",
                                           "output EXR; the PNG preview lands beside it");
 inline constexpr Option exposure = real_option("--exposure", "STOPS", 0, -64, 64, kEveryMethod,
@@ -196,7 +203,7 @@ inline constexpr Option pass = with_commands(
 
 }  // namespace option
 
-inline constexpr std::array<const Option*, 34> kOptionTable = {
+inline constexpr std::array<const Option*, 35> kOptionTable = {
     &option::method,        &option::spp,           &option::iterations,        &option::seconds,
     &option::photons,       &option::alpha,         &option::radius,            &option::radius_rule,
     &option::reference,     &option::dump,          &option::dump_every,        &option::exchange,
@@ -204,7 +211,7 @@ inline constexpr std::array<const Option*, 34> kOptionTable = {
     &option::initial_state, &option::preprocess_passes, &option::visibility_radius, &option::delta,
     &option::k,             &option::rho_mid,       &option::median_window,     &option::width,
     &option::height,        &option::seed,          &option::max_depth,         &option::camera,
-    &option::out,           &option::exposure,      &option::stats,             &option::quiet,
+    &option::max_triangles, &option::out,           &option::exposure,      &option::stats,             &option::quiet,
     &option::diff,          &option::write_u,       &option::pass};
 
 // A variant choice: an option's value, for the methods in `methods`.
