@@ -108,6 +108,43 @@ TEST(MetropolisMethods, NoVisiblePathStopsWithAnErrorNamingTheScene) {
   }
 }
 
+// The search for the first state respects the time budget and interrupts
+// (issue 26, defect 4): it traced up to 100 x --photons uniform paths and
+// checked neither (`--seconds 1` ran 672 s and ignored SIGTERM). Now it
+// checks the pass's deadline every Deadline::kPathsPerCheck paths, as the
+// pass does: past it, the pass ends with no chain path, the chain still
+// searching, and the renderer says so; in time, the search still runs its
+// full course and gives up with the error above.
+TEST(MetropolisMethods, TheFirstStateSearchEndsAtTheDeadline) {
+  Scene scene;
+  scene.path = "two-rooms.gltf";
+  uint32_t wall = testing::add_material(scene, testing::diffuse(0.5));
+  uint32_t lamp = testing::add_material(scene, testing::diffuse(0.0, Rgb(5.0)));
+  testing::add_room(scene, Vec3(0, 0, 0), Vec3(1, 1, 1), wall);
+  testing::add_room(scene, Vec3(3, 0, 0), Vec3(4, 1, 1), wall);
+  testing::add_quad(scene, Vec3(3.3f, 0.99f, 0.3f), Vec3(3.7f, 0.99f, 0.3f), Vec3(3.7f, 0.99f, 0.7f), Vec3(3.3f, 0.99f, 0.7f), lamp);
+  Camera cam = testing::look_at(Vec3(0.5f, 0.5f, 0.1f), Vec3(0.5f, 0.5f, 1), Vec3(0, 1, 0), 60);
+  Bvh bvh(scene.triangles, scene.degenerate);
+  EmitterTable emitters = build_emitter_table(scene);
+  RenderContext ctx{scene, bvh, emitters, cam, 8, 8};
+  for (PhotonShooting method : {PhotonShooting::rapt, PhotonShooting::ours}) {
+    SCOPED_TRACE(method == PhotonShooting::rapt ? "rapt" : "ours");
+    SppmSettings s = settings_for(method, ExchangeRule::mh, 1);
+    s.photons_per_pass = 100000;
+    s.preprocess_passes = 1;
+    s.metropolis.max_initial_tries = 100000000;  // hours of paths: only the deadline ends it
+    SppmRenderer r(ctx, s);
+    if (method == PhotonShooting::ours) r.run_iteration(Deadline(1e-9));  // the UPS pass before the maps
+    ASSERT_NO_THROW(r.run_iteration(Deadline(1e-9)));
+    ASSERT_EQ(r.stats().chain_passes.size(), 1u);
+    EXPECT_EQ(r.stats().chain_passes.back().steps, 0u);
+    EXPECT_EQ(r.stats().chain_passes.back().candidates, method == PhotonShooting::ours ? 256u : 16u);
+    bool said = false;
+    for (const std::string& w : r.warnings()) said = said || w.find("no first state of the chain in 256 uniform paths") != std::string::npos;
+    EXPECT_TRUE(said) << (r.warnings().empty() ? "no warning" : r.warnings().back());
+  }
+}
+
 TEST(MetropolisMethods, VisibilityRadiusBelowInitialRadiusIsRefused) {
   SppmSettings s = settings_for(PhotonShooting::ours, ExchangeRule::paper, 1);
   s.initial_radius = 0.02;

@@ -567,6 +567,33 @@ TEST(ReplicaExchangeChain, InitializeFailsOnUnreachableTargetWithoutHanging) {
   }
 }
 
+// A search ended by stop_before (a time budget, an interrupt: issue 26,
+// defect 4) returns false having drawn exactly the candidates before the
+// stop, and a later search goes on with the same stream: together they
+// find the state one search finds. K > 1 stopped picks nothing.
+TEST(ReplicaExchangeChain, AStoppedSearchConsumesOnlyItsCandidatesAndResumesTheStream) {
+  auto corner = [](ToyPath& p) { p.F = p.u[0] >= 0.9 && p.u[1] >= 0.9 ? 2.0 : 0.0; };
+  ReplicaExchangeChain<ToyPath> whole(2, ExchangeRule::mh), stopped(2, ExchangeRule::mh);
+  Rng a(77), b(77);
+  ASSERT_TRUE(whole.initialize(a, corner, 100000));
+  const uint64_t needed = whole.counters().initialization_candidates;
+  ASSERT_GT(needed, 5u);
+  EXPECT_FALSE(stopped.initialize(b, corner, 100000, 1, [](uint64_t t) { return t == 5; }));
+  EXPECT_EQ(stopped.counters().initialization_candidates, 5u);
+  EXPECT_FALSE(stopped.initialized());
+  ASSERT_TRUE(stopped.initialize(b, corner, 100000));
+  EXPECT_EQ(stopped.counters().initialization_candidates, needed);
+  EXPECT_EQ(stopped.current().u, whole.current().u);
+  EXPECT_EQ(a.next_u32(), b.next_u32());
+
+  ReplicaExchangeChain<ToyPath> resampled(2, ExchangeRule::mh);
+  Rng c(78);
+  auto always = [](ToyPath& p) { p.F = 1.0; };
+  EXPECT_FALSE(resampled.initialize(c, always, 8, 8, [](uint64_t t) { return t == 3; }));
+  EXPECT_EQ(resampled.counters().initialization_candidates, 3u);
+  EXPECT_FALSE(resampled.initialized());
+}
+
 TEST(ReplicaExchangeChain, InitializeTakesTheFirstVisibleUniformPath) {
   ReplicaExchangeChain<ToyPath> chain(2, ExchangeRule::paper);
   Rng rng(77), replay(77);

@@ -13,9 +13,11 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "cli_runner.h"
+#include "gltf_text.h"
 #include "image/exr_io.h"
 
 namespace ps {
@@ -131,6 +133,53 @@ TEST(TimeBudget, ThePhotonPassEndsAtTheBudgetAndCountsOnlyItsPaths) {
     const Image image = read_exr(dir + "/" + method + ".exr");
     EXPECT_EQ(metadata(image, "photon_paths"), stats_value(s, "photon_paths"));
   }
+}
+
+// A camera that sees a lit-by-nothing triangle: the lamp behind it faces
+// away from everything, so no photon path is ever visible and the chain's
+// first-state search never succeeds.
+std::string unlit_scene(const std::string& dir) {
+  testing::GltfText t;
+  t.primitives.push_back({{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)}, {}, 0});
+  t.primitives.push_back({{Vec3(0, 0, -1), Vec3(0, 1, -1), Vec3(1, 0, -1)}, {}, 1});
+  t.materials = R"({"pbrMetallicRoughness":{"metallicFactor":0}},{"pbrMetallicRoughness":{"metallicFactor":0},)"
+                R"("emissiveFactor":[1,1,1]})";
+  const std::string path = dir + "/unlit.gltf";
+  std::ofstream(path) << t.json();
+  return path;
+}
+
+// Issue 26, defect 4: with --photons 2^32 the search would try 100 x 2^32
+// uniform paths, and it checked neither --seconds (`--seconds 1` ran 672 s)
+// nor SIGINT/SIGTERM. Now the budget ends it (exit 0, no chain path, a
+// warning saying so), and so does SIGTERM (exit 143, the output marked).
+TEST(TimeBudget, TheChainsFirstStateSearchEndsAtTheBudgetAndOnSigterm) {
+  const std::string dir = scratch_dir("time-budget-first-state");
+  const std::string scene = unlit_scene(dir);
+  const std::string common = " --method rapt --photons 4294967296 --width 8 --height 8 --quiet --stats " + dir + "/s.json";
+  // SIGKILL after a minute: the old search ignored timeout's SIGTERM too.
+  CliResult r = testing::run_shell("timeout -s KILL 60 " + std::string(PHOTONSHOOT_BINARY) + " render " + scene + common +
+                                   " --seconds 1 --iterations 0 --out " + dir + "/budget.exr 2>&1");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("no first state of the chain in "), std::string::npos) << r.output;
+  EXPECT_EQ(metadata(read_exr(dir + "/budget.exr"), "photon_paths"), "0");
+
+  const pid_t pid = spawn({"render", scene, "--method", "rapt", "--photons", "4294967296", "--iterations", "1", "--width", "8",
+                           "--height", "8", "--quiet", "--out", dir + "/term.exr"},
+                          dir + "/log.txt");
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // into the search (not a timing assertion)
+  kill(pid, SIGTERM);
+  int status = 0;
+  // A guard against the old endless search, not a timing assertion.
+  for (int i = 0; i < 6000 && waitpid(pid, &status, WNOHANG) == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  if (waitpid(pid, &status, WNOHANG) == 0) {
+    kill(pid, SIGKILL);
+    waitpid(pid, &status, 0);
+    FAIL() << "SIGTERM did not end the search within a minute";
+  }
+  ASSERT_TRUE(WIFEXITED(status)) << read_file_bytes(dir + "/log.txt");
+  EXPECT_EQ(WEXITSTATUS(status), 143) << read_file_bytes(dir + "/log.txt");
+  EXPECT_EQ(metadata(read_exr(dir + "/term.exr"), "interrupted"), "SIGTERM");
 }
 
 }  // namespace

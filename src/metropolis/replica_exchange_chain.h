@@ -139,8 +139,15 @@ class ReplicaExchangeChain {
   //    first state resampled from K uniform paths by M * U); false if all F = 0.
   //    max_tries must be >= K: it bounds the evaluated paths in both modes.
   // resample_count < 1 or max_tries < resample_count: std::invalid_argument.
+  // stop_before(t), asked before candidate t (0-based) is drawn, ends the
+  // search early (a time budget, an interrupt): false, uninitialized, the
+  // candidates drawn so far consumed from rng as without it.
   template <class Eval>
   bool initialize(Rng& rng, Eval&& eval, uint64_t max_tries, int resample_count = 1) {
+    return initialize(rng, eval, max_tries, resample_count, [](uint64_t) { return false; });
+  }
+  template <class Eval, class StopBefore>
+  bool initialize(Rng& rng, Eval&& eval, uint64_t max_tries, int resample_count, StopBefore&& stop_before) {
     if (resample_count < 1)
       throw std::invalid_argument("replica exchange chain: resample_count must be >= 1, got " +
                                   std::to_string(resample_count));
@@ -150,7 +157,7 @@ class ReplicaExchangeChain {
                                   std::to_string(resample_count));
     initialized_ = false;
     if (resample_count == 1) {
-      for (uint64_t t = 0; t < max_tries; ++t) {
+      for (uint64_t t = 0; t < max_tries && !stop_before(t); ++t) {
         draw_uniform_candidate(rng, eval);
         ++counters_.initialization_candidates;
         if (uniform_.F > 0) {
@@ -163,6 +170,7 @@ class ReplicaExchangeChain {
     }
     double total_F = 0;
     for (int k = 0; k < resample_count; ++k) {
+      if (stop_before(uint64_t(k))) return initialized_ = false;  // a pick among fewer than K is not the rule
       draw_uniform_candidate(rng, eval);
       ++counters_.initialization_candidates;
       if (!(uniform_.F > 0)) continue;

@@ -95,10 +95,14 @@ ChainPassRecord MetropolisShooter::run_pass(int64_t iteration, int64_t steps, co
     evaluate(p, view);
     count_candidate(p, view);
   };
+  // The pass's deadline, asked as the pass asks it: a search past the
+  // budget or an interrupt ends the pass with no step, still searching.
+  bool searching = false;
   if (!chain_.initialized()) {
     uint64_t tries = settings_.max_initial_tries ? settings_.max_initial_tries : uint64_t(100) * uint64_t(steps);
     tries = std::max<uint64_t>(tries, uint64_t(settings_.initial_candidates));
-    if (!chain_.initialize(rng_, trace_and_evaluate, tries, settings_.initial_candidates))
+    auto stop_before = [&](uint64_t t) { return searching = deadline.stops_before(int64_t(t)); };
+    if (!chain_.initialize(rng_, trace_and_evaluate, tries, settings_.initial_candidates, stop_before) && !searching)
       throw RunError(ctx_.scene.path + ": no photon path reached a visible surface in " + std::to_string(tries) +
                      " uniform paths; the camera sees no lit surface (try more --photons or check the light)");
   } else {
@@ -120,7 +124,7 @@ ChainPassRecord MetropolisShooter::run_pass(int64_t iteration, int64_t steps, co
   // same sums as gathering it anew (photon_gather.h).
   bool state_recorded = false;
   int64_t k = 0;
-  for (; k < steps && !deadline.stops_before(k); ++k) {
+  for (; k < steps && !searching && !deadline.stops_before(k); ++k) {
     const uint64_t moves = accepted_moves(chain_.counters());
     chain_.step(rng_, trace_and_evaluate, on_uniform);
     const ChainPath& x = chain_.current();

@@ -101,7 +101,9 @@ class MetropolisShooter {
   // point: std::invalid_argument). Throws RunError
   // naming the scene when no first state is found. Once the deadline has
   // passed (util/deadline.h) the pass ends after fewer steps; the record's
-  // steps are those run, the N of Eq. (3) for this pass.
+  // steps are those run, the N of Eq. (3) for this pass. The search for the
+  // first state asks the deadline too: past it, the pass runs no step and
+  // the chain has no state yet (has_state).
   ChainPassRecord run_pass(int64_t iteration, int64_t steps, const std::vector<HitPoint>& hit_points,
                            const std::vector<Real>& gather_radii, const HitPointKdTree& tree, Real r_vis,
                            PhotonSums* sums,
@@ -111,6 +113,8 @@ class MetropolisShooter {
   double image_scale() const;
 
   const ChainCounters& counters() const { return chain_.counters(); }
+  // False until the first state is found.
+  bool has_state() const { return chain_.initialized(); }
   const NormalizationEstimate& normalization() const { return normalization_; }
 
  private:

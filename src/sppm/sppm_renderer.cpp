@@ -52,6 +52,11 @@ void SppmRenderer::run_iteration(const Deadline& deadline) {
         shooter_->run_pass(i, settings_.photons_per_pass, eye_.hit_points, gather_radii_, tree_, r_vis_, &sums_,
                            deadline));
     N_paths_ += stats_.chain_passes.back().steps;  // one recorded path per step run
+    if (!shooter_->has_state())
+      warnings_.push_back("iteration " + std::to_string(i) + ": no first state of the chain in " +
+                          std::to_string(shooter_->counters().initialization_candidates) +
+                          " uniform paths before the time budget or an interrupt ended the search: no chain path "
+                          "was recorded");
   } else {
     N_paths_ += uint64_t(uniform_photon_pass(ctx_, settings_.seed, i, settings_.photons_per_pass, settings_.max_depth,
                                              eye_.hit_points, tree_, r_vis_, &sums_, &stats_.uniform, deadline));
