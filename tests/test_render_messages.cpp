@@ -98,5 +98,36 @@ TEST(NonFinitePixels, ARenderThatOverflowsWritesNothingAndNamesPixelAndStage) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/o.exr"));
 }
 
+// When SPPM will be visibly wrong, the render says so (issue 26, "say when
+// SPPM will be visibly wrong"): tests/data/thin_gap.gltf, a double-sided
+// lamp 2 cm under its ceiling (the Blender case: 56 % too bright there,
+// notes/sppm_bias.md), gets one warning naming the emitter, the gap and
+// R_0, for every SPPM method; with --radius below the gap, none; Cornell
+// (a single-sided lamp facing a floor 0.55 m away), none; pt never.
+TEST(RenderMessages, AnEmitterCloserThanR0ToASurfaceItFacesIsWarnedAbout) {
+  const std::string dir = scratch_dir("msg-thin-gap");
+  const std::string scene = source_path("tests/data/thin_gap.gltf");
+  const std::string out = " --out " + dir + "/o.exr";
+  for (const char* method : {"ups", "rapt", "ours --preprocess-passes 1"}) {
+    CliResult r = run_cli("render " + scene + " --method " + method + " --iterations 2 --photons 200" + kSppm16 + out);
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find(scene + ": warning: emitter \"lamp, both sides\" (triangle 1"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(") faces a surface 0.02 m away on its back side, closer than R_0 = "), std::string::npos)
+        << r.output;
+    EXPECT_EQ(count_lines(r.output), 2) << r.output;  // the warning, "wrote ..."
+  }
+  CliResult small = run_cli("render " + scene + " --method ups --iterations 2 --photons 200 --radius 0.01" + kSppm16 + out);
+  EXPECT_EQ(small.status, 0) << small.output;
+  EXPECT_EQ(small.output.find("warning"), std::string::npos) << small.output;
+  CliResult big = run_cli("render " + scene + " --method ups --iterations 2 --photons 200 --radius 0.03" + kSppm16 + out);
+  EXPECT_NE(big.output.find("R_0 = 0.03 m"), std::string::npos) << big.output;
+  for (const std::string& other : {"render " + source_path("scenes/cornell.gltf") + " --method ups --iterations 2 --photons 200",
+                                   "render " + scene + " --method pt --spp 1"}) {
+    CliResult r = run_cli(other + kSppm16 + out);
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+  }
+}
+
 }  // namespace
 }  // namespace ps

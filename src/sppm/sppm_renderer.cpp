@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "maps/scalar_importance_map.h"
+#include "scene/emitter_gaps.h"
 #include "util/error.h"
 #include "util/json_writer.h"
 #include "util/share.h"
@@ -91,6 +92,8 @@ void SppmRenderer::fix_initial_radius() {
   }
   R_floor_ = radius_floor(R0_);
   for (SppmPixelStats& s : pixels_) s.R = R0_;
+  const std::string gap = thin_gap_warning(ctx_.scene, nearest_emitter_gap(ctx_.scene, ctx_.emitters, ctx_.bvh), R0_);
+  if (!gap.empty()) warnings_.push_back(gap);
   // r_vis = R_0 unless overridden; never below R_0, the largest radius any
   // hit point will have (both radius rules only shrink).
   r_vis_ = Real(settings_.visibility_radius > 0 ? settings_.visibility_radius : R0_);
