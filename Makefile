@@ -56,7 +56,8 @@ asan: deps
 # The tests whose input is a file or an option a user wrote: parsers, the fuzz
 # cases, the I/O error paths. Only their binaries are built (ctest label = binary).
 ASAN_INPUT_TESTS := test_fuzz_inputs test_json_reader test_gltf_json_checks test_gltf_errors \
-                    test_gltf_reader test_rays_hits test_input_files test_exr_io test_options
+                    test_gltf_reader test_rays_hits test_input_files test_exr_io test_options \
+                    test_scene_scale
 empty :=
 space := $(empty) $(empty)
 asan-inputs: deps

@@ -68,7 +68,8 @@ inline std::string make_glb(std::string json, std::string bin) {
 }
 
 // A .gltf text holding one buffer as a data URI, split into the JSON of
-// its .glb (the buffer's "uri" member dropped) and the buffer's bytes.
+// its .glb (the buffer's "uri" member dropped, wherever it stands) and the
+// buffer's bytes.
 struct GlbParts {
   std::string json, bin;
 };
@@ -85,7 +86,11 @@ inline GlbParts split_data_uri(std::string gltf) {
   std::string mime;
   if (!tinygltf::DecodeDataURI(&data, mime, gltf.substr(open + 1, close - open - 1), 0, false))
     throw std::logic_error("split_data_uri: the URI does not decode");
-  gltf.erase(comma, close + 1 - comma);
+  const size_t after = gltf.find_first_not_of(" \t\r\n", close + 1);
+  if (after != std::string::npos && gltf[after] == ',')
+    gltf.erase(key, after + 1 - key);  // "uri" first: the member and the comma after it
+  else
+    gltf.erase(comma, close + 1 - comma);
   return {gltf, std::string(data.begin(), data.end())};
 }
 

@@ -1,12 +1,17 @@
-// A seeded fuzz test of the inputs: the project's scenes as .gltf and as
-// .glb (made here, the buffer in the BIN chunk) and a .rays file, mutated
-// by byte changes, truncations, and JSON values swapped for huge, negative,
-// NaN, wrong-typed and deeply nested ones, or for another value of the
-// file. Every case must be read (and then render finite pixels, or trace
-// rays to sane hits) or be refused with an InputError or RunError of one
-// line; a crash, a hang, another exception or a non-finite pixel fails.
-// A smaller set goes through the program itself: exit 0, 1 or 2, never a
-// signal, at most one line on stderr that is not a warning.
+// A seeded fuzz test of the inputs: the project's scenes and Khronos'
+// sparse-accessor sample as .gltf and as .glb (made here, the buffer in the
+// BIN chunk), a .rays file and EXR images of every compression, mutated by
+// byte changes, truncations, and JSON values swapped for huge, negative,
+// NaN, wrong-typed and deeply nested ones, for another value of the file,
+// for the values issue 26 found wrong (scales of 1e-19 and 1e13, an
+// emission of 5e-324, a yfov that is pi as a float), or members given
+// twice, a matrix beside TRS, a skin that does not exist. Every case must
+// be read (and then render finite pixels, or trace rays to sane hits) or
+// be refused with an InputError or RunError of one line; a crash, a hang,
+// another exception or a non-finite pixel fails. A smaller set goes
+// through the program itself: exit 0, 1 or 2, never a signal, at most one
+// line on stderr that is not a warning. It runs in `make asan-inputs` (CI)
+// in seconds.
 //
 // Case k draws from PCG32 (math/rng.h) with seed kSeed and stream k, so
 // every case is reproducible alone; a failure names its case, and the
@@ -20,8 +25,13 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
+
+#include <ImfHeader.h>
+#include <ImfRgbaFile.h>
+#include <ImfStringAttribute.h>
 
 #include "cli_runner.h"
 #include "cli_stderr.h"
@@ -65,7 +75,10 @@ std::string special_value(Rng& rng) {
       "1e39", "3.4028235e38", "1e308", "1e400", "-1e400", "4294967296", "2147483648", "2147483647",
       "18446744073709551616", "9223372036854775807", "67108864", "-1", "-2147483649", "-1e39", "-0", "0",
       "1e-320", "NaN", "nan", "\"NaN\"", "Infinity", "\"x\"", "\"\"", "true", "false", "null", "[]", "{}",
-      "[1,2]", "{\"a\":1}", "0.5", "[-1]", "[1e39,1e39,1e39]", "{\"emissiveStrength\":1e39}"};
+      "[1,2]", "{\"a\":1}", "0.5", "[-1]", "[1e39,1e39,1e39]", "{\"emissiveStrength\":1e39}",
+      // issue 26: float's range (scales, emission, yfov as float)
+      "1e-19", "1e-12", "1e13", "5e-324", "3.14159263", "1e-46", "[5e-324,0,0]", "[1e-19,1e-19,1e-19]",
+      "[1e13,1e13,1e13]", "[1e-12,1e-12,1e-12]"};
   size_t n = sizeof values / sizeof values[0];
   uint32_t pick = below(rng, n + 3);
   if (pick < n) return values[pick];
@@ -164,10 +177,32 @@ std::string mutate_bytes(const std::string& bytes, Rng& rng, std::string& what) 
 // One mutation of a JSON text; `what` says which, to reproduce it.
 std::string mutate_json(const std::string& text, Rng& rng, std::string& what) {
   std::string t = text;
-  uint32_t kind = below(rng, 12);
+  uint32_t kind = below(rng, 14);
   if (kind <= 2) return mutate_bytes(t, rng, what);  // in the base64 too: random floats and indices
   std::vector<Span> spans = value_spans(t);
   std::string by = special_value(rng);
+  if (kind == 12) {  // a member given twice: its name again before it, with another value
+    std::vector<Span> members;
+    for (const Span& sp : spans)
+      if (!sp.key.empty()) members.push_back(sp);
+    const Span m = members[below(rng, members.size())];
+    const size_t at = t.rfind('"', t.rfind('"', t.rfind(':', m.start) - 1) - 1);  // the name's opening quote
+    what = "\"" + m.key + "\" given twice at byte " + std::to_string(at) + ", first as " + by.substr(0, 40);
+    return t.insert(at, "\"" + m.key + "\":" + by + ",");
+  }
+  if (kind == 13) {  // a member the MUST rules or the float ranges concern, in some object
+    static const char* const members[] = {
+        "\"matrix\":[1,0,0,0,0,1,0,0,0,0,1,0,0,0,0,1]", "\"skin\":0", "\"scale\":[1e-19,1e-19,1e-19]",
+        "\"scale\":[1e13,1e13,1e13]", "\"scale\":[1e-12,1e-12,1e-12]", "\"translation\":[1e13,0,0]"};
+    std::vector<size_t> objects;
+    for (const Span& sp : spans)
+      if (t[sp.start] == '{') objects.push_back(sp.start + 1);
+    const size_t at = objects[below(rng, objects.size())];
+    const std::string member = members[below(rng, sizeof members / sizeof members[0])];
+    const size_t next = t.find_first_not_of(" \t\r\n", at);
+    what = "inserted at byte " + std::to_string(at) + ": " + member;
+    return t.insert(at, member + (next != std::string::npos && t[next] == '}' ? "" : ","));
+  }
   if (kind >= 10) {  // a new member in some object: extras or an extension, with that value
     std::vector<size_t> objects;
     for (const Span& s : spans)
@@ -205,10 +240,14 @@ struct Source {
 
 std::vector<Source> sources() {
   std::vector<Source> out;
-  for (const char* scene : kScenes) {
-    std::string text = read_file_bytes(source_path(std::string("scenes/") + scene + ".gltf"));
-    out.push_back({std::string(scene) + ".gltf", text, split_data_uri(text)});
-    out.push_back({std::string(scene) + ".glb", text, split_data_uri(text)});
+  std::vector<std::pair<std::string, std::string>> files;
+  for (const char* scene : kScenes) files.push_back({scene, std::string("scenes/") + scene + ".gltf"});
+  // Its sparse indices and values are in the buffer: byte changes reorder them.
+  files.push_back({"sparse", "tests/data/gltf-samples/SimpleSparseAccessor.gltf"});
+  for (const auto& [name, file] : files) {
+    std::string text = read_file_bytes(source_path(file));
+    out.push_back({name + ".gltf", text, split_data_uri(text)});
+    out.push_back({name + ".glb", text, split_data_uri(text)});
   }
   return out;
 }
@@ -284,6 +323,47 @@ Case rays_case(const std::string& source, uint64_t k) {
   return c;
 }
 
+// EXR images: a small image with every compression OpenEXR writes (HALF
+// RGBA, the photonshoot/ attributes) and one of ours (FLOAT, ZIP, a sigma
+// layer), each file's bytes changed or cut.
+std::vector<std::pair<std::string, std::string>> exr_sources(const std::string& dir) {
+  std::vector<std::pair<std::string, std::string>> out;
+  const int w = 9, h = 7;
+  std::vector<Imf::Rgba> pixels(size_t(w * h));
+  for (size_t i = 0; i < pixels.size(); ++i) pixels[i] = Imf::Rgba(float(i) * 0.01f, 0.5f, float(i % 5), 1.0f);
+  const Imf::Compression compressions[] = {Imf::NO_COMPRESSION,    Imf::RLE_COMPRESSION,  Imf::ZIPS_COMPRESSION,
+                                           Imf::ZIP_COMPRESSION,   Imf::PIZ_COMPRESSION,  Imf::PXR24_COMPRESSION,
+                                           Imf::B44_COMPRESSION,   Imf::B44A_COMPRESSION, Imf::DWAA_COMPRESSION,
+                                           Imf::DWAB_COMPRESSION};
+  for (Imf::Compression c : compressions) {
+    const std::string path = dir + "/source" + std::to_string(int(c)) + ".exr";
+    Imf::Header header(w, h, 1, Imath::V2f(0, 0), 1, Imf::INCREASING_Y, c);
+    header.insert("photonshoot/seed", Imf::StringAttribute("1"));
+    {
+      Imf::RgbaOutputFile file(path.c_str(), header, Imf::WRITE_RGBA);
+      file.setFrameBuffer(pixels.data(), 1, size_t(w));
+      file.writePixels(h);
+    }
+    out.push_back({"compression " + std::to_string(int(c)), read_file_bytes(path)});
+  }
+  Image ours(w, h);
+  ours.sigma.assign(ours.rgb.size(), 0.25f);
+  ours.metadata = {{"method", "pt"}, {"seed", "3"}};
+  write_exr(dir + "/ours.exr", ours);
+  out.push_back({"photonshoot's", read_file_bytes(dir + "/ours.exr")});
+  return out;
+}
+
+Case exr_case(const std::pair<std::string, std::string>& source, uint64_t k) {
+  Rng rng(kSeed + 2, k);
+  Case c;
+  c.file = "case.exr";
+  std::string what;
+  c.bytes = mutate_bytes(source.second, rng, what);
+  c.description = "case " + std::to_string(k) + " (EXR, " + source.first + "): " + what;
+  return c;
+}
+
 // In-process checks -------------------------------------------------------
 
 // "" when the case is fine, else what is wrong with it.
@@ -354,6 +434,18 @@ std::string rays_case_problem(const std::string& path, const Scene& scene, const
   }
 }
 
+std::string exr_case_problem(const std::string& path) {
+  try {
+    const Image image = read_exr(path);
+    if (image.rgb.size() != 3 * size_t(image.width) * size_t(image.height)) return "an image of the wrong size";
+    return "";
+  } catch (const InputError& e) {
+    return error_problem(e.what(), path);
+  } catch (const std::exception& e) {
+    return std::string("an exception other than InputError: ") + e.what();
+  }
+}
+
 // Writes the case as the file to read, and says which it is, so that a
 // crash leaves both behind.
 std::string stage(const std::string& dir, const Case& c) {
@@ -363,8 +455,9 @@ std::string stage(const std::string& dir, const Case& c) {
   return path;
 }
 
-constexpr uint64_t kCasesPerSource = 400;  // 6 sources: 2400 scene cases
+constexpr uint64_t kCasesPerSource = 300;  // 8 sources: 2400 scene cases
 constexpr uint64_t kRaysCases = 1000;
+constexpr uint64_t kExrCasesPerSource = 40;  // 11 sources: 440 EXR cases
 
 TEST(FuzzInputs, MutatedScenesAreReadAndRenderedOrRefusedInOneLine) {
   std::string dir = scratch_dir("fuzz-scenes");
@@ -378,6 +471,56 @@ TEST(FuzzInputs, MutatedScenesAreReadAndRenderedOrRefusedInOneLine) {
       write_file_bytes(dir + "/failed_" + std::to_string(k) + "_" + source.name, c.bytes);
       if (++failures >= 10) return;
     }
+  }
+}
+
+// The value classes issue 26 found, each put where it matters instead of
+// left to the draws above: every node of every scene scaled to the edges
+// of float (1e-19, 1e-12, 1e13, 1e18), every emissiveFactor 5e-324, every
+// yfov 3.14159263 (pi as a float) and 1e-46 (0 as a float). The old reader
+// crashed on some (an empty emitter table) and rendered non-finite pixels
+// on others.
+std::vector<Case> edge_of_float_cases() {
+  std::vector<Case> cases;
+  for (const char* scene : kScenes) {
+    const std::string text = read_file_bytes(source_path(std::string("scenes/") + scene + ".gltf"));
+    tinygltf::TinyGLTF gltf;
+    tinygltf::Model model;
+    std::string err, warn;
+    if (!gltf.LoadASCIIFromString(&model, &err, &warn, text.data(), unsigned(text.size()), "")) continue;
+    for (size_t n = 0; n < model.nodes.size(); ++n) {
+      if (!model.nodes[n].matrix.empty()) continue;
+      for (double s : {1e-19, 1e-12, 1e13, 1e18}) {
+        tinygltf::Model scaled = model;
+        scaled.nodes[n].scale = {s, s, s};
+        std::ostringstream out;
+        gltf.WriteGltfSceneToStream(&scaled, out, false, false);
+        cases.push_back({std::string(scene) + ": node " + std::to_string(n) + " scaled by " + std::to_string(s), "case.gltf",
+                         out.str()});
+      }
+    }
+    for (const Span& sp : value_spans(text)) {
+      const char* by = sp.key == "emissiveFactor" ? "[5e-324,0,0]" : nullptr;
+      for (const char* yfov : {"3.14159263", "1e-46"})
+        if (sp.key == "yfov") cases.push_back({std::string(scene) + ": yfov " + yfov, "case.gltf",
+                                               std::string(text).replace(sp.start, sp.end - sp.start, yfov)});
+      if (by) cases.push_back({std::string(scene) + ": emissiveFactor " + by, "case.gltf",
+                               std::string(text).replace(sp.start, sp.end - sp.start, by)});
+    }
+  }
+  return cases;
+}
+
+TEST(FuzzInputs, TheEdgesOfFloatAreReadAndRenderedOrRefusedInOneLine) {
+  std::string dir = scratch_dir("fuzz-edges");
+  int failures = 0;
+  const std::vector<Case> cases = edge_of_float_cases();
+  EXPECT_GT(cases.size(), 60u);
+  for (const Case& c : cases) {
+    std::string problem = scene_case_problem(stage(dir, c));
+    if (problem.empty()) continue;
+    ADD_FAILURE() << c.description << ": " << problem;
+    if (++failures >= 10) return;
   }
 }
 
@@ -397,6 +540,21 @@ TEST(FuzzInputs, MutatedRaysAreTracedOrRefusedInOneLine) {
   }
 }
 
+TEST(FuzzInputs, MutatedExrImagesAreReadOrRefusedInOneLine) {
+  std::string dir = scratch_dir("fuzz-exr");
+  int failures = 0;
+  for (const auto& source : exr_sources(dir)) {
+    for (uint64_t k = 0; k < kExrCasesPerSource; ++k) {
+      Case c = exr_case(source, k);
+      std::string problem = exr_case_problem(stage(dir, c));
+      if (problem.empty()) continue;
+      ADD_FAILURE() << c.description << ": " << problem;
+      write_file_bytes(dir + "/failed_" + std::to_string(k) + ".exr", c.bytes);
+      if (++failures >= 10) return;
+    }
+  }
+}
+
 // Through the program ------------------------------------------------------
 
 // The lines of stderr that are not the reader's warnings.
@@ -412,8 +570,9 @@ long error_lines(const std::string& err) {
   return n;
 }
 
-// Every 24th scene case (100) and every 50th rays case (20), each run as
-// a user would: render with pt, ups or eyelight, or trace-rays.
+// Every 24th scene case (100), every 50th rays case (20) and every 8th EXR
+// case (55), each run as a user would: render with pt, ups or eyelight,
+// trace-rays, compare, render --reference.
 TEST(FuzzInputs, MutatedInputsThroughTheProgramExitCleanly) {
   std::string dir = scratch_dir("fuzz-cli");
   std::vector<Source> all = sources();
@@ -447,6 +606,18 @@ TEST(FuzzInputs, MutatedInputsThroughTheProgramExitCleanly) {
   for (uint64_t k = 0; k < kRaysCases && failures < 10; k += 50) {
     Case c = rays_case(rays, k);
     check(c, "trace-rays " + scene + " " + stage(dir, c) + " " + dir + "/out.hits", "");
+  }
+  // Every 8th EXR case (55), as compare's test image and as --reference.
+  const auto exr = exr_sources(dir);
+  const std::string reference = dir + "/ours.exr";
+  for (uint64_t k = 0; k < exr.size() * kExrCasesPerSource && failures < 10; k += 8) {
+    Case c = exr_case(exr[k / kExrCasesPerSource], k % kExrCasesPerSource);
+    const std::string path = stage(dir, c);
+    if (k % 16 == 0)
+      check(c, "compare " + reference + " " + path, "");
+    else
+      check(c, "render " + scene + " --method pt --spp 1 --width 9 --height 7 --quiet --reference " + path + " --out " +
+                   dir + "/ref_out.exr", "");
   }
 }
 
