@@ -78,9 +78,9 @@ TEST(MetropolisMethods, SameSeedGivesBitIdenticalImageForEveryMethod) {
   }
 }
 
-// A camera in one closed room and the light in another: no photon path is
-// ever visible. Both chains give up with an error naming the scene.
-TEST(MetropolisMethods, NoVisiblePathStopsWithAnErrorNamingTheScene) {
+// Two closed rooms, the light in the second: the camera in the first never
+// sees a photon path.
+Scene two_rooms_scene() {
   Scene scene;
   scene.path = "two-rooms.gltf";
   uint32_t wall = testing::add_material(scene, testing::diffuse(0.5));
@@ -88,10 +88,22 @@ TEST(MetropolisMethods, NoVisiblePathStopsWithAnErrorNamingTheScene) {
   testing::add_room(scene, Vec3(0, 0, 0), Vec3(1, 1, 1), wall);
   testing::add_room(scene, Vec3(3, 0, 0), Vec3(4, 1, 1), wall);
   testing::add_quad(scene, Vec3(3.3f, 0.99f, 0.3f), Vec3(3.7f, 0.99f, 0.3f), Vec3(3.7f, 0.99f, 0.7f), Vec3(3.3f, 0.99f, 0.7f), lamp);
+  return scene;
+}
+
+struct TwoRooms {
+  Scene scene = two_rooms_scene();
   Camera cam = testing::look_at(Vec3(0.5f, 0.5f, 0.1f), Vec3(0.5f, 0.5f, 1), Vec3(0, 1, 0), 60);
-  Bvh bvh(scene.triangles, scene.degenerate);
+  Bvh bvh{scene.triangles, scene.degenerate};
   EmitterTable emitters = build_emitter_table(scene);
   RenderContext ctx{scene, bvh, emitters, cam, 8, 8};
+};
+
+// A camera in one closed room and the light in another: no photon path is
+// ever visible. Both chains give up with an error naming the scene.
+TEST(MetropolisMethods, NoVisiblePathStopsWithAnErrorNamingTheScene) {
+  const TwoRooms rooms;
+  const RenderContext& ctx = rooms.ctx;
   for (PhotonShooting method : {PhotonShooting::rapt, PhotonShooting::ours}) {
     SppmSettings s = settings_for(method, ExchangeRule::paper, 1);
     s.photons_per_pass = 100;
@@ -116,17 +128,8 @@ TEST(MetropolisMethods, NoVisiblePathStopsWithAnErrorNamingTheScene) {
 // searching, and the renderer says so; in time, the search still runs its
 // full course and gives up with the error above.
 TEST(MetropolisMethods, TheFirstStateSearchEndsAtTheDeadline) {
-  Scene scene;
-  scene.path = "two-rooms.gltf";
-  uint32_t wall = testing::add_material(scene, testing::diffuse(0.5));
-  uint32_t lamp = testing::add_material(scene, testing::diffuse(0.0, Rgb(5.0)));
-  testing::add_room(scene, Vec3(0, 0, 0), Vec3(1, 1, 1), wall);
-  testing::add_room(scene, Vec3(3, 0, 0), Vec3(4, 1, 1), wall);
-  testing::add_quad(scene, Vec3(3.3f, 0.99f, 0.3f), Vec3(3.7f, 0.99f, 0.3f), Vec3(3.7f, 0.99f, 0.7f), Vec3(3.3f, 0.99f, 0.7f), lamp);
-  Camera cam = testing::look_at(Vec3(0.5f, 0.5f, 0.1f), Vec3(0.5f, 0.5f, 1), Vec3(0, 1, 0), 60);
-  Bvh bvh(scene.triangles, scene.degenerate);
-  EmitterTable emitters = build_emitter_table(scene);
-  RenderContext ctx{scene, bvh, emitters, cam, 8, 8};
+  const TwoRooms rooms;
+  const RenderContext& ctx = rooms.ctx;
   for (PhotonShooting method : {PhotonShooting::rapt, PhotonShooting::ours}) {
     SCOPED_TRACE(method == PhotonShooting::rapt ? "rapt" : "ours");
     SppmSettings s = settings_for(method, ExchangeRule::mh, 1);
