@@ -45,7 +45,8 @@ INSTANTIATE_TEST_SUITE_P(
     testing::Values(
         ErrorCase{"no_such_file.gltf", "cannot open file: No such file or directory"},
         ErrorCase{"malformed_json.gltf", "JSON parse error: unexpected end of the text: expected ',' or ']' in an array at line 2, column 1"},
-        ErrorCase{"missing_buffer_file.gltf", "File not found : missing_buffer_file.bin"},
+        ErrorCase{"missing_buffer_file.gltf",
+                  "buffer 0's file missing_buffer_file.bin: cannot open file: No such file or directory"},
         ErrorCase{"accessor_past_view.gltf", "accessor 0 reads past the end of buffer view 0"},
         ErrorCase{"view_past_buffer.gltf", "buffer view 0 (bytes 0 to 0 + 48) lies outside buffer 0 (36 bytes)"},
         ErrorCase{"index_beyond_vertices.gltf", "accessor 1, element 2: index 3 is not below the vertex count 3"},
@@ -55,6 +56,11 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"position_not_vec3.gltf", "accessor 0 (POSITION) is VEC2 of FLOAT; positions must be VEC3 of FLOAT"},
         ErrorCase{"indices_not_multiple_of_3.gltf", "mesh 0 primitive 0 has 4 indices, not a multiple of 3"},
         ErrorCase{"sparse_index_out_of_range.gltf", "accessor 0's sparse index 5 (entry 0) is not below its count 3"},
+        // glTF 2.0 section 3.6.2.3: the indices MUST strictly increase (issue 26, defect 20).
+        ErrorCase{"sparse_indices_unsorted.gltf",
+                  "accessor 0's sparse indices must strictly increase: entry 1 is 1, after 2"},
+        ErrorCase{"sparse_indices_repeated.gltf",
+                  "accessor 0's sparse indices must strictly increase: entry 1 is 1, after 1"},
         ErrorCase{"dangling_node.gltf", "node 0 lists node 7, which does not exist"},
         ErrorCase{"dangling_camera.gltf", "node 1 refers to camera 3, which does not exist"},
         ErrorCase{"dangling_mesh.gltf", "node 0 refers to mesh 2, which does not exist"},

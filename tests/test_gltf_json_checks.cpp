@@ -1,7 +1,8 @@
 // What the reader checks in a glTF file's own JSON before tinygltf reads it
 // (scene/gltf_load.h, scene/gltf_json_checks.h): the nesting depth, in a
 // .gltf and in a .glb's JSON chunk; values tinygltf would drop or clamp;
-// and messages of one bounded line whatever the file quotes.
+// a camera's yfov as the float it becomes; and messages of one bounded line
+// whatever the file quotes.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -112,7 +113,26 @@ INSTANTIATE_TEST_SUITE_P(
                    "the file's extensions.KHR_lights_punctual (true) must be an object"},
         WrongValue{"\"yfov\":0.8", "\"yfov\":1e400", "camera 0's perspective.yfov (1e400) must be a number within"},
         WrongValue{"\"scenes\":[{\"nodes\":[0,1]}]", "\"scenes\":{\"nodes\":[0,1]}",
-                   "the file's scenes (an object) must be an array of objects"}),
+                   "the file's scenes (an object) must be an array of objects"},
+        // glTF's MUST rules tinygltf does not enforce (issue 26, defect 20).
+        // Duplicate names: these checks and tinygltf could read different
+        // values ("count": 6, "count": 3 gave 2 triangles).
+        WrongValue{"\"count\":3,", "\"count\":6,\"count\":3,",
+                   "accessor 0 has the member \"count\" twice; glTF requires the names in an object to be unique"},
+        WrongValue{"\"scene\":0,", "\"scene\":0,\"scene\":0,", "the file has the member \"scene\" twice"},
+        WrongValue{"\"asset\":{", "\"asset\":{\"extras\":{\"a\":1,\"b\":[],\"a\":2},",
+                   "the file's asset.extras has the member \"a\" twice"},
+        // A node has a matrix or TRS properties, not both (section 3.5.3).
+        WrongValue{"\"translation\":[0.25,0.25,2]",
+                   "\"matrix\":[1,0,0,0,0,1,0,0,0,0,1,0,0.25,0.25,2,1],\"translation\":[0.25,0.25,2]",
+                   "node 1 has both a matrix and a translation; glTF allows one or the other"},
+        WrongValue{"{\"mesh\":0}", "{\"mesh\":0,\"scale\":[1,1,1],\"matrix\":[1,0,0,0,0,1,0,0,0,0,1,0,0,0,0,1]}",
+                   "node 0 has both a matrix and a scale"},
+        // A skin that does not exist (tinygltf keeps the dangling index).
+        WrongValue{"{\"mesh\":0}", "{\"mesh\":0,\"skin\":3}",
+                   "node 0 refers to skin 3, which does not exist (the file has 0 skins)"},
+        WrongValue{"{\"mesh\":0}", "{\"mesh\":0,\"skin\":\"0\"}",
+                   "node 0's skin (a string) must be an integer from 0 to 2147483647"}),
     [](const ::testing::TestParamInfo<WrongValue>& info) { return "case" + std::to_string(info.index); });
 
 TEST(GltfJsonChecks, ExtrasAreApplicationDataAndNotChecked) {
@@ -131,6 +151,30 @@ TEST(GltfJsonChecks, TheSceneAsGlbReadsAsTheGltfDoes) {
   ASSERT_EQ(b.triangles.size(), 1u);
   for (int k = 0; k < 3; ++k) EXPECT_EQ(a.triangles[0].p[size_t(k)], b.triangles[0].p[size_t(k)]);
   EXPECT_NO_THROW(check_renderable(b, 0));
+}
+
+// Cameras as float sees them --------------------------------------------------
+
+// yfov is checked as the float the camera uses (issue 26, defect 19):
+// 3.14159263 lies below pi as a double but rounds to the float above pi,
+// whose half has a negative tangent (the image came out upside down); 1e-46
+// rounds to 0 (accepted, a camera seeing one point). Both are refused; the
+// largest float below pi is read, and its camera looks the right way up.
+TEST(GltfCamera, YfovIsCheckedAsTheFloatTheCameraUses) {
+  std::string dir = scratch_dir("gltf-yfov-float");
+  for (std::string yfov : {"3.14159263", "3.14159265", "1e-46", "1e-50"}) {
+    std::string message = read_error(dir, "t.gltf", replaced(triangle_gltf(), "\"yfov\":0.8", "\"yfov\":" + yfov));
+    EXPECT_NE(message.find("t.gltf: camera 0 has yfov " + yfov + ", which the renderer's float makes "),
+              std::string::npos)
+        << message;
+    EXPECT_NE(message.find("; it must lie in (0, pi)"), std::string::npos) << message;
+  }
+  write_file_bytes(dir + "/wide.gltf", replaced(triangle_gltf(), "\"yfov\":0.8", "\"yfov\":3.1415925"));
+  Scene scene = read_gltf(dir + "/wide.gltf");
+  ASSERT_EQ(scene.cameras.size(), 1u);
+  CameraRaster raster = camera_raster(scene.cameras[0], 8, 8);
+  EXPECT_GT(raster.tan_half, 0);
+  EXPECT_GT(dot(camera_ray(raster, 4, 0).d, scene.cameras[0].up), 0) << "the top row must look up";
 }
 
 // Messages --------------------------------------------------------------------
@@ -152,14 +196,16 @@ TEST(GltfMessages, AWrongByteLengthOfAMegabyteDataUriIsOneShortLine) {
       << message;
 }
 
-TEST(GltfMessages, ATinygltfMessageQuotingAHugeUriIsCut) {
+// The uri is quoted shortened, so the problem after it is still seen.
+TEST(GltfMessages, AMessageQuotingAHugeUriIsOneShortLineEndingInTheProblem) {
   std::string dir = scratch_dir("gltf-long-missing");
   std::string name(5000, 'x');
   std::string text = replaced(triangle_gltf(), "\"data:application/octet-stream;base64,", "\"" + name + ".bin#");
   std::string message = read_error(dir, "t.gltf", text);
   expect_one_bounded_line(message, dir + "/t.gltf");
-  EXPECT_NE(message.find("File not found"), std::string::npos) << message;
-  EXPECT_NE(message.find("xxx...xxx"), std::string::npos) << message;  // shortened in its middle (util/one_line.h)
+  EXPECT_NE(message.find("buffer 0's file " + name.substr(0, 60) + "...: cannot open file: File name too long"),
+            std::string::npos)
+      << message;
 }
 
 TEST(GltfMessages, ANameHoldingNewlinesStaysOnOneLine) {
@@ -199,7 +245,7 @@ TEST(GltfInputs, ABufferUriNamingADirectoryIsRefused) {
                               "\"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA\"",
                               "\"data.bin\"");
   std::string message = read_error(dir, "t.gltf", text);
-  EXPECT_NE(message.find("data.bin : is a directory, not a regular file"), std::string::npos) << message;
+  EXPECT_NE(message.find("buffer 0's file data.bin: is a directory, not a regular file"), std::string::npos) << message;
 }
 
 }  // namespace

@@ -182,8 +182,8 @@ TEST(Options, HeaderAndStatsRecordExactlyTheOptionsTheMethodReads) {
   const std::set<std::string> all = {"method", "spp", "iterations", "seconds", "photons", "alpha", "radius",
                                      "radius-rule", "reference", "dump", "exchange", "normalization", "rapt-share", "paper", "initial-state",
                                      "preprocess-passes", "visibility-radius", "delta", "k", "rho-mid", "median-window",
-                                     "width", "height", "seed", "max-depth", "camera", "out", "exposure", "stats", "quiet"};
-  const std::set<std::string> every = {"method", "width", "height", "camera", "out", "exposure", "stats"};
+                                     "width", "height", "seed", "max-depth", "camera", "max-triangles", "out", "exposure", "stats", "quiet"};
+  const std::set<std::string> every = {"method", "width", "height", "camera", "max-triangles", "out", "exposure", "stats"};
   std::set<std::string> tracing = every;
   tracing.insert({"seed", "max-depth", "quiet"});
   std::set<std::string> pt = tracing, ups = tracing;
@@ -276,7 +276,8 @@ TEST(OptionTable, EveryRowIsWellFormed) {
       EXPECT_EQ(covered & r.methods, 0u) << "two ranges for one method";
       covered |= r.methods;
       EXPECT_LE(r.lo, r.hi);
-      EXPECT_TRUE(r.lo <= o->number && o->number <= r.hi) << "default outside [" << r.lo << ", " << r.hi << "]";
+      EXPECT_TRUE((r.lo <= o->number && o->number <= r.hi) || (o->zero_is_automatic && o->number == 0))
+          << "default outside [" << r.lo << ", " << r.hi << "]";
       if (o->kind != OptionKind::real) {
         for (double v : {r.lo, r.hi, o->number}) {
           EXPECT_EQ(v, std::floor(v));
@@ -289,6 +290,10 @@ TEST(OptionTable, EveryRowIsWellFormed) {
     }
     if (o->kind == OptionKind::odd_integer) {
       EXPECT_EQ(int64_t(o->number) % 2, 1);
+    }
+    if (o->zero_is_automatic) {
+      EXPECT_EQ(o->kind, OptionKind::real);
+      EXPECT_GT(o->ranges[0].lo, 0) << "0 is the automatic value, not in the range";
     }
     if (o->kind == OptionKind::choice) {
       ASSERT_GE(o->number, 0);
@@ -418,6 +423,74 @@ TEST(OptionTable, ArgsHoldTheOptionsTheMethodReadsAndTrackWhichWereRead) {
   EXPECT_THROW(render_args({"--max-depth", "1025"}), InputError);
   EXPECT_THROW(render_args({"--seed", "4611686018427387905"}), InputError);  // 2^62 + 1
   EXPECT_EQ(render_args({"--seed", "4611686018427387904"}).integer(option::seed), 4611686018427387904LL);
+}
+
+// --radius and --visibility-radius: 0 (automatic) or [1e-15, 1e30] (issue
+// 26, defect 14). Values inside the old range [0, 1e30] but below 1e-162
+// rendered the whole run, then exited 1 on a NaN pixel (R^2 underflows in
+// the radiance estimate); 1e-320 said "internal error". Now refused before
+// any work, exit 2, naming the option; both ends of the range render.
+TEST(Options, ARadiusBelowItsRangeIsRefusedBeforeTheRender) {
+  const std::string dir = scratch_dir("options-tiny-radius");
+  const std::string base = render_base(dir + "/r.exr") + " --method ups --iterations 2 --photons 200 --quiet";
+  for (std::string radius : {"1e-163", "1e-320", "1e-16"}) {
+    for (std::string option : {"--radius", "--visibility-radius"}) {
+      CliResult r = run_cli(base + " " + option + " " + radius);
+      EXPECT_EQ(r.status, 2) << option << " " << radius << "\n" << r.output;
+      EXPECT_TRUE(contains(r.output, option + ": " + radius + " is out of range [1e-15, 1e+30] (or 0: automatic)"))
+          << r.output;
+      EXPECT_EQ(count_lines(r.output), 1) << r.output;
+    }
+  }
+  for (std::string radius : {"1e-15", "1e30", "0"}) {
+    CliResult r = run_cli(base + " --radius " + radius + " --visibility-radius " + radius);
+    EXPECT_EQ(r.status, 0) << radius << "\n" << r.output;
+    for (float v : read_exr(dir + "/r.exr").rgb) ASSERT_TRUE(std::isfinite(v)) << radius;
+  }
+  EXPECT_EQ(render_args({"--method", "ups", "--radius", "0"}).real(option::radius), 0);
+  EXPECT_THROW(render_args({"--method", "ups", "--radius", "-1e-20"}), InputError);
+}
+
+// A number is recorded as the value it parsed to, in one spelling (issue
+// 26, defect 18): `--seed 01`, `+1` and ` 1` used to be recorded as typed,
+// so compare's same-seed guard missed two bit-identical renders. Integers in
+// decimal, reals in the fewest digits that read back to the same double
+// (-0 as 0); choices and file names as given.
+TEST(OptionTable, NumbersAreRecordedInOneSpellingOfTheirValue) {
+  for (std::string seed : {"01", "+1", " 1", "1"}) {
+    const Args a = render_args({"--method", "ups", "--seed", seed, "--alpha", "0.50", "--radius", "1e-3",
+                                "--photons", "+0700", "--exposure", "-0"});
+    EXPECT_EQ(a.values.at("--seed"), "1") << "'" << seed << "'";
+    EXPECT_EQ(a.values.at("--alpha"), "0.5");
+    EXPECT_EQ(a.values.at("--radius"), "0.001");
+    EXPECT_EQ(a.values.at("--photons"), "700");
+    EXPECT_EQ(a.values.at("--exposure"), "0");
+    EXPECT_EQ(a.integer(option::seed), 1);
+    EXPECT_EQ(a.real(option::alpha), 0.5);
+  }
+  EXPECT_EQ(render_args({"--method", "ups", "--alpha", "0x1p-1"}).values.at("--alpha"), "0.5");
+  EXPECT_EQ(render_args({"--method", "ups", "--radius", "0.1234567890123456789"}).values.at("--radius"),
+            "0.12345678901234568");
+}
+
+// The same through the program: the header and --stats hold the parsed
+// seed, and compare sees that two renders share it.
+TEST(Options, TheSameSeedSpelledTwoWaysIsOneSeedToCompare) {
+  const std::string dir = scratch_dir("options-canonical-seed");
+  for (std::string spelling : {"01", "1"}) {
+    const std::string out = dir + "/seed" + spelling + ".exr", stats = dir + "/seed" + spelling + ".json";
+    CliResult r = run_cli(render_base(out) + " --method pt --spp 2 --quiet --seed '" + spelling + "' --stats " + stats);
+    ASSERT_EQ(r.status, 0) << r.output;
+    std::string seed;
+    for (const auto& [key, value] : read_exr(out).metadata)
+      if (key == "seed") seed = value;
+    EXPECT_EQ(seed, "1") << spelling;
+    EXPECT_TRUE(contains(read_file_bytes(stats), "\"seed\": \"1\"")) << read_file_bytes(stats);
+  }
+  CliResult c = run_cli("compare " + dir + "/seed1.exr " + dir + "/seed01.exr");
+  ASSERT_EQ(c.status, 0) << c.output;
+  EXPECT_TRUE(contains(c.output, "consistent: none")) << c.output;
+  EXPECT_TRUE(contains(c.output, "both runs used seed 1")) << c.output;
 }
 
 // --paper sets every published choice the method reads, beside an
@@ -550,6 +623,7 @@ TEST(OptionTable, ReadmeDefaultsListEveryOptionOfRenderAsTheTableHasIt) {
           if (r.methods) expected.insert(expected.end(), {r.lo, r.hi});
         EXPECT_EQ(bounds, expected) << values;
         EXPECT_EQ(values.compare(0, 4, "odd,") == 0, o->kind == OptionKind::odd_integer) << values;
+        EXPECT_EQ(values.compare(0, 5, "0 or ") == 0, o->zero_is_automatic) << values;
         break;
       }
       case OptionKind::choice: {

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "maps/scalar_importance_map.h"
+#include "scene/emitter_gaps.h"
 #include "util/error.h"
 #include "util/json_writer.h"
 #include "util/share.h"
@@ -52,6 +53,11 @@ void SppmRenderer::run_iteration(const Deadline& deadline) {
         shooter_->run_pass(i, settings_.photons_per_pass, eye_.hit_points, gather_radii_, tree_, r_vis_, &sums_,
                            deadline));
     N_paths_ += stats_.chain_passes.back().steps;  // one recorded path per step run
+    if (!shooter_->has_state())
+      warnings_.push_back("iteration " + std::to_string(i) + ": no first state of the chain in " +
+                          std::to_string(shooter_->counters().initialization_candidates) +
+                          " uniform paths before the time budget or an interrupt ended the search: no chain path "
+                          "was recorded");
   } else {
     N_paths_ += uint64_t(uniform_photon_pass(ctx_, settings_.seed, i, settings_.photons_per_pass, settings_.max_depth,
                                              eye_.hit_points, tree_, r_vis_, &sums_, &stats_.uniform, deadline));
@@ -86,6 +92,8 @@ void SppmRenderer::fix_initial_radius() {
   }
   R_floor_ = radius_floor(R0_);
   for (SppmPixelStats& s : pixels_) s.R = R0_;
+  const std::string gap = thin_gap_warning(ctx_.scene, nearest_emitter_gap(ctx_.scene, ctx_.emitters, ctx_.bvh), R0_);
+  if (!gap.empty()) warnings_.push_back(gap);
   // r_vis = R_0 unless overridden; never below R_0, the largest radius any
   // hit point will have (both radius rules only shrink).
   r_vis_ = Real(settings_.visibility_radius > 0 ? settings_.visibility_radius : R0_);
