@@ -112,16 +112,20 @@ std::string without_buffer_files(const std::string& json, const std::vector<Exte
   return text;
 }
 
-void read_buffer_files(const std::vector<ExternalBuffer>& buffers, const std::string& gltf_path,
-                       tinygltf::Model& model) {
+std::string file_beside(const std::string& gltf_path, const std::string& uri) {
   const size_t slash = gltf_path.find_last_of("/\\");
   const std::string dir = slash == std::string::npos ? "" : gltf_path.substr(0, slash + 1);
+  return dir + percent_decoded(uri);
+}
+
+void read_buffer_files(const std::vector<ExternalBuffer>& buffers, const std::string& gltf_path,
+                       tinygltf::Model& model) {
   for (const ExternalBuffer& b : buffers) {
     tinygltf::Buffer& buffer = model.buffers[b.index];
     buffer.uri = b.uri;
     buffer.data.clear();
     if (!b.used) continue;
-    const std::string file = dir + percent_decoded(b.uri);
+    const std::string file = file_beside(gltf_path, b.uri);
     const std::string name = "buffer " + std::to_string(b.index) + "'s file " + shown(b.uri);
     const std::string problem = input_file_problem(file);
     if (!problem.empty()) throw gltf_error(gltf_path, name + ": " + problem);

@@ -37,6 +37,11 @@ std::vector<ExternalBuffer> external_buffers(const JsonValue& root);
 // uri a one-byte data URI and its byteLength 1.
 std::string without_buffer_files(const std::string& json, const std::vector<ExternalBuffer>& buffers);
 
+// The file a `uri` (not a data URI) of the glTF file `gltf_path` names:
+// the uri percent-decoded as tinygltf decodes it (its dlib::urldecode: %XX
+// a byte, '+' a space), beside the glTF file.
+std::string file_beside(const std::string& gltf_path, const std::string& uri);
+
 // Puts back each buffer's uri and reads the used ones' files into
 // model.buffers, each after checking that it is a regular file of
 // byteLength bytes; the unused ones' data stay empty. Files are found

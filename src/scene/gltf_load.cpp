@@ -187,31 +187,6 @@ std::vector<unsigned char> json_bytes(const std::string& path, bool binary) {
   return bytes;
 }
 
-// tinygltf's decoding of a URI (dlib's urldecode): "+" is a space, "%XY" the byte 0xXY.
-int hex_digit(char c) {
-  return c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : c >= 'A' && c <= 'F' ? c - 'A' + 10 : 0;
-}
-
-std::string percent_decoded(const std::string& uri) {
-  std::string out;
-  for (size_t i = 0; i < uri.size(); ++i) {
-    if (uri[i] == '+') {
-      out += ' ';
-    } else if (uri[i] == '%' && i + 2 < uri.size()) {
-      out += char(hex_digit(uri[i + 1]) << 4 | hex_digit(uri[i + 2]));
-      i += 2;
-    } else {
-      out += uri[i];
-    }
-  }
-  return out;
-}
-
-// tinygltf's JoinPath.
-std::string joined(const std::string& dir, const std::string& name) {
-  return dir.empty() ? name : dir.back() == '/' ? dir + name : dir + "/" + name;
-}
-
 }  // namespace
 
 std::vector<std::string> gltf_external_files(const std::string& path) {
@@ -230,12 +205,8 @@ std::vector<std::string> gltf_external_files(const std::string& path) {
       for (const JsonValue& item : list->items) {
         const JsonValue* uri = json_member(item, "uri");
         if (!uri || uri->kind != JsonValue::Kind::string || uri->text.empty() || tinygltf::IsDataURI(uri->text)) continue;
-        const std::string name = percent_decoded(uri->text);
-        for (const std::string& dir : {base_directory(path), std::string(".")})
-          if (file_exists(joined(dir, name), nullptr)) {
-            files.push_back(joined(dir, name));
-            break;
-          }
+        const std::string file = file_beside(path, uri->text);
+        if (file_exists(file, nullptr)) files.push_back(file);
       }
     }
   } catch (const std::exception&) {

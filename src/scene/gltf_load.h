@@ -27,13 +27,13 @@ constexpr int kMaxJsonDepth = 64;
 // Appends tinygltf's warnings, one line each.
 tinygltf::Model load_gltf_model(const std::string& path, std::vector<std::string>& warnings);
 
-// The other files load_gltf_model opens for `path`: the URI of each buffer
-// and each image that is not a data URI (images are read, though never
-// decoded), percent-decoded and looked for in the file's directory, then
-// in the current one, as tinygltf does (the first that exists). So a
-// command checks its outputs against them before the scene is read (issue
-// 26, defect 5). Best effort: empty when the file or its JSON cannot be
-// read, which load_gltf_model then reports.
+// The other files the glTF file `path` names, which no output may replace:
+// each buffer's and each image's URI that is not a data URI, as the file
+// beside it (gltf_buffers.h, file_beside) when it exists. Buffers are read
+// when an accessor uses them; images are never opened, but they are the
+// scene's files too. So a command checks its outputs against them before
+// the scene is read. Best effort: empty when the file or its JSON cannot
+// be read, which load_gltf_model then reports.
 std::vector<std::string> gltf_external_files(const std::string& path);
 
 }  // namespace ps
