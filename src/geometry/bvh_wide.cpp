@@ -1,3 +1,5 @@
+// The fast tier's collapse of the binary tree into wide nodes (bvh_wide.h);
+// the plain tier walks the binary tree as it is (bvh_plain.cpp).
 #include "geometry/bvh_wide.h"
 
 #include <algorithm>

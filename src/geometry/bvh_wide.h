@@ -1,4 +1,6 @@
-// The wide BVH the traversal walks: the binary SAH tree (bvh_build.h)
+// The fast tier's BVH nodes; the plain tier walks the binary tree itself
+// (bvh_plain.h), with the same answers. The wide BVH the fast traversal
+// walks (bvh.cpp): the binary SAH tree (bvh_build.h)
 // collapsed into nodes of up to kBvhWidth children, each node holding its
 // children's boxes structure-of-arrays, so that one SSE instruction works
 // on the same coordinate of 4 boxes (bvh_wide_slab.h). A wide node tests

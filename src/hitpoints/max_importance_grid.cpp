@@ -1,3 +1,6 @@
+// The M(p) grid's build and search: the same answers as
+// max_importance_plain.cpp's walk of the kd-tree, bit for bit, in far fewer
+// visits (why: notes/speed.md, "M(p) grid"; the layout: the header).
 #include "hitpoints/max_importance_grid.h"
 
 #include <algorithm>
