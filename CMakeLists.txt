@@ -94,6 +94,10 @@ target_include_directories(thin_gap_scene PRIVATE ${CMAKE_SOURCE_DIR}/scenes)
 target_link_libraries(thin_gap_scene PRIVATE photonshoot_core)
 add_executable(region_bias tests/tools/region_bias.cpp)
 target_link_libraries(region_bias PRIVATE photonshoot_core)
+# The per-pixel variance over seeds, binned by ours' maps (issue 27,
+# tests/experiments/variance_mechanism.sh, make experiments-mechanism). Never run by ctest.
+add_executable(variance_bins tests/tools/variance_bins.cpp)
+target_link_libraries(variance_bins PRIVATE photonshoot_core)
 
 # Benchmarks (make bench): built here, never run by ctest.
 file(GLOB PHOTONSHOOT_BENCHES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/bench/bench_*.cpp)

@@ -88,51 +88,77 @@ clean:
 #                           time, into notes/results/scaled-v2/ (about 90 min; the
 #                           first run, made by older code, stays in notes/results/scaled/)
 #   make experiments-quick  the same pipeline, small, into notes/results/quick/ (minutes)
-#   make experiments-sweep  each method at 9 settings (photons per pass x R_0) on the
-#                           Door and the Dark Room, into the variant's results (scaled-v2)/sweep.csv
-#                           and sweep_best.md (scaled: 2.9 h in all, at 37.5 s; run it in parts:
-#                           SCENES=door, SEEDS=1, METHODS="ups rapt"; it resumes)
+#   make experiments-sweep  each method at 20 settings (photons per pass x R_0) on the
+#                           Door and the Dark Room, into notes/results/scaled-v3/sweep.csv,
+#                           sweep_best.md and sweep_best.csv (scaled: 3.8 h of machine time in all,
+#                           at 37.5 s; run it in parts: SCENES=door, SEEDS=1, METHODS="ups rapt";
+#                           it resumes)
 #   make experiments-sweep-plan  the sweep's runs still to do and their machine time
 #   make experiments-hard-door   the Door opened 3 degrees, every method, 3 seeds at
 #                           the longest Door budget, into the variant's results (scaled-v2)/hard_door/
-#                           (scaled: 1.1 h of runs and an 8 min reference)
+#                           (scaled: 1.1 h of runs and an 8 min reference); SETTINGS=best: each
+#                           method at its best Door setting of the sweep, into scaled-v3/hard_door_best/
+#   make experiments-hard-door-plan  its runs still to do and their machine time
+#   make experiments-mechanism   ups, rapt and ours at equal iterations, 16 seeds: the
+#                           per-pixel variance binned by ours' maps, into
+#                           notes/results/scaled-v3/mechanism/ (about 35 min of machine time)
+#   make experiments-mechanism-plan  its runs still to do and their machine time
 # VARIANT is scaled unless given (quick: the same in minutes, as a check).
+# PHOTONSHOOT is the binary the experiments run (default: this build's); give a
+# frozen one so that code changes during a long run do not mix two binaries.
+# NICE (default 0) runs the experiments under nice -n NICE.
 # Runs resume: a finished run is kept, so each target can be stopped and rerun.
 # Only these targets install the plotting and image tools.
 EXPERIMENT_PACKAGES := gnuplot-nox imagemagick fonts-dejavu-core
 
 VARIANT ?= scaled
+PHOTONSHOOT ?= $(BIN)
+NICE ?= 0
+EXPERIMENT_RUN = PHOTONSHOOT=$(PHOTONSHOOT) JOBS=$(JOBS) nice -n $(NICE)
 
 .PHONY: experiment-deps references experiments experiments-quick references-scaled experiments-scaled sppm-bias \
-        experiments-sweep experiments-sweep-plan experiments-hard-door
+        experiments-sweep experiments-sweep-plan experiments-hard-door experiments-hard-door-plan \
+        experiments-mechanism experiments-mechanism-plan
 
 experiment-deps:
 	@$(MAKE) --no-print-directory deps PACKAGES="$(PACKAGES) $(EXPERIMENT_PACKAGES)"
 
 references: build
-	PHOTONSHOOT=$(BIN) bash tests/experiments/make_references.sh --jobs $(JOBS)
+	PHOTONSHOOT=$(PHOTONSHOOT) bash tests/experiments/make_references.sh --jobs $(JOBS)
 
 experiments: build experiment-deps
-	PHOTONSHOOT=$(BIN) JOBS=$(JOBS) bash tests/experiments/run_experiments.sh full
+	$(EXPERIMENT_RUN) bash tests/experiments/run_experiments.sh full
 
 references-scaled: build
-	PHOTONSHOOT=$(BIN) bash tests/experiments/make_references.sh --profile scaled --out-dir scenes/reference-scaled --jobs $(JOBS)
+	PHOTONSHOOT=$(PHOTONSHOOT) bash tests/experiments/make_references.sh --profile scaled --out-dir scenes/reference-scaled --jobs $(JOBS)
 
 experiments-scaled: build experiment-deps
-	PHOTONSHOOT=$(BIN) JOBS=$(JOBS) bash tests/experiments/run_experiments.sh scaled
+	$(EXPERIMENT_RUN) bash tests/experiments/run_experiments.sh scaled
 
 experiments-quick: build experiment-deps
 	rm -rf notes/results/quick/runs
-	PHOTONSHOOT=$(BIN) JOBS=$(JOBS) bash tests/experiments/run_experiments.sh quick
+	$(EXPERIMENT_RUN) bash tests/experiments/run_experiments.sh quick
 
 experiments-sweep: build experiment-deps
-	PHOTONSHOOT=$(BIN) JOBS=$(JOBS) bash tests/experiments/sweep.sh $(VARIANT)
+	$(EXPERIMENT_RUN) bash tests/experiments/sweep.sh $(VARIANT)
 
 experiments-sweep-plan: build
-	PHOTONSHOOT=$(BIN) JOBS=$(JOBS) DRY_RUN=1 bash tests/experiments/sweep.sh $(VARIANT)
+	PHOTONSHOOT=$(PHOTONSHOOT) JOBS=$(JOBS) DRY_RUN=1 bash tests/experiments/sweep.sh $(VARIANT)
 
 experiments-hard-door: build experiment-deps
-	PHOTONSHOOT=$(BIN) GENERATE_SCENES=$(BUILD)/generate_scenes JOBS=$(JOBS) bash tests/experiments/hard_door.sh $(VARIANT)
+	GENERATE_SCENES=$(BUILD)/generate_scenes $(EXPERIMENT_RUN) bash tests/experiments/hard_door.sh $(VARIANT)
+
+experiments-hard-door-plan: build
+	PHOTONSHOOT=$(PHOTONSHOOT) GENERATE_SCENES=$(BUILD)/generate_scenes JOBS=$(JOBS) DRY_RUN=1 bash tests/experiments/hard_door.sh $(VARIANT)
+
+# The mechanism at equal iterations (issue 27, part 1; not timed, so JOBS=1
+# on a loaded machine only spares the others): tests/tools/variance_bins
+# makes the statistics.
+experiments-mechanism: build experiment-deps
+	VARIANCE_BINS=$(BUILD)/variance_bins $(EXPERIMENT_RUN) bash tests/experiments/variance_mechanism.sh $(VARIANT)
+
+experiments-mechanism-plan: build
+	PHOTONSHOOT=$(PHOTONSHOOT) JOBS=$(JOBS) DRY_RUN=1 bash tests/experiments/variance_mechanism.sh $(VARIANT)
 
 # SPPM's own bias against iterations (issue 12, notes/sppm_bias.md): UPS
 # against the path tracer on the three scenes, the Door's edges at 128x72
@@ -140,5 +166,5 @@ experiments-hard-door: build experiment-deps
 # JOBS cases at once).
 # Never part of make test.
 sppm-bias: build
-	PHOTONSHOOT=$(BIN) JOBS=$(JOBS) THIN_GAP_SCENE=$(BUILD)/thin_gap_scene REGION_BIAS=$(BUILD)/region_bias \
+	PHOTONSHOOT=$(PHOTONSHOOT) JOBS=$(JOBS) THIN_GAP_SCENE=$(BUILD)/thin_gap_scene REGION_BIAS=$(BUILD)/region_bias \
 	  bash tests/experiments/sppm_bias.sh notes/results/sppm_bias

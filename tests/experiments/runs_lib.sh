@@ -22,6 +22,11 @@ variant_scenes() {
 # keeps the first run (issue 5), made by older code, which a resumed run
 # must not mix with (a kept run is not re-made when the code changes).
 variant_results_dir() { if [ "$1" = scaled ]; then echo notes/results/scaled-v2; else echo "notes/results/$1"; fi; }
+# Where the settings sweep and the hard door at the best settings go by
+# default: scaled into scaled-v3 (issue 27: every cell run again with one
+# frozen binary; scaled-v2's sweep was made by an older, slower one, and
+# cells of two binaries must not be mixed).
+sweep_results_dir() { if [ "$1" = scaled ]; then echo notes/results/scaled-v3; else echo "notes/results/$1"; fi; }
 variant_seeds() { if [ "$1" = quick ]; then echo "1 2"; else echo "1 2 3"; fi; }
 
 method_flags() {
@@ -41,33 +46,80 @@ in_list() { local w; for w in $2; do [ "$w" = "$1" ] && return 0; done; return 1
 # $1 then the words of $2 not in it.
 union_list() { local out=$1 w; for w in $2; do in_list "$w" "$out" || out="$out $w"; done; echo "$out"; }
 
+# The binary as command.txt and the run records name it: its path when
+# relative (to the checkout), its file name when absolute, since no tracked
+# file may name a path of this machine (tests/standalone_check.sh);
+# DIR/binary.txt (check_binary) says which binary it was.
+bin_name() { case "$1" in /*) basename "$1" ;; *) echo "$1" ;; esac; }
+
+# One binary per results folder: DIR/binary.txt records the binary that
+# made the folder's runs (its name, md5, date and PHOTONSHOOT_SOURCE, the
+# source it was built from, when given), written by the first run; another
+# binary is refused (exit 2): a kept run is never made again, so two
+# binaries' runs would mix in one table.
+#   check_binary DIR
+check_binary() {
+  local f=$1/binary.txt sum
+  sum=$(md5sum < "$BIN" | cut -d' ' -f1)
+  if [ -f "$f" ]; then
+    [ "$(txt_value "$f" md5)" = "$sum" ] || {
+      echo "runs_lib.sh: $BIN (md5 $sum) is not the binary that made the runs of $1 ($(txt_value "$f" binary), md5 $(txt_value "$f" md5), in $f): give that one as PHOTONSHOOT, or another RESULTS_DIR" >&2
+      return 2
+    }
+  else
+    mkdir -p "$1"
+    printf 'binary: %s\nmd5: %s\nmodified: %s\nsource: %s\n' "$(bin_name "$BIN")" "$sum" "$(date -u -r "$BIN" '+%Y-%m-%dT%H:%MZ')" \
+      "${PHOTONSHOOT_SOURCE:-not recorded (set PHOTONSHOOT_SOURCE, e.g. the commit it was built from)}" > "$f.tmp"
+    mv "$f.tmp" "$f"
+  fi
+}
+
+# CPU seconds (user + system) of this shell's finished children, from the
+# output of the builtin times (run in this shell, not in $(...): a subshell
+# has children of its own).
+children_cpu_seconds() {
+  awk 'NR == 2 { s = 0; for (i = 1; i <= 2; i++) { split($i, p, "m"); sub(/s$/, "", p[2]); s += 60 * p[1] + p[2] } printf "%.3f\n", s }' "$1"
+}
+
 txt_value() { awk -v k="$2:" '$1 == k { print $2; exit }' "$1" 2>/dev/null; }
 json_number() { awk -v k="\"$2\":" '$1 == k && $2 !~ /^"/ { v = $2; sub(/,$/, "", v); print v; exit }' "$1"; }  # numbers only: the parameters block holds the same names as text
 
 # One run into DIR, kept when DIR/final.csv exists (the mark of a finished
-# run) and DIR/command.txt holds this very command line (so a run of other
-# settings, or of a script before command.txt, is made again); any other
-# run there is started over. Code changes are not seen: delete the runs/
-# folder to start over after them.
+# run) and DIR/command.txt holds this very command line, the binary as
+# bin_name says (so a run of other settings, or of a script before
+# command.txt, is made again); any other run there is started over. Code
+# changes are not seen: delete the runs/ folder to start over after them
+# (check_binary refuses another binary in a folder that records one).
 #   run_one DIR SCENE_FILE REF W H PHOTONS EXPOSURE BUDGET METHOD SEED DUMP [FLAG ...]
 # FLAGs go to render after the method's own (e.g. --radius R). pt reads
-# neither --photons nor --iterations nor --dump.
+# neither --photons nor --iterations nor --dump. RUN_ITERATIONS (default 0:
+# until the budget) sets --iterations; with BUDGET 0 a run is a fixed number
+# of iterations. KEEP_CHECKPOINTS=1 keeps every checkpoint's EXR,
+# KEEP_ITERATIONS (e.g. "64 256") only those. DIR/cpu_seconds.txt: the
+# render's CPU seconds (user + system), which a loaded machine inflates
+# less than its wall clock.
 run_one() {
   local dir=$1 scene=$2 ref=$3 w=$4 h=$5 photons=$6 exposure=$7 budget=$8 method=$9 seed=${10} dump=${11}
   shift 11
-  local extra=("$@") cmd t0 rmse relmse iters paths secs last
+  local extra=("$@") cmd text t0 rmse relmse iters paths secs last cpu0 f i
   if [ "$method" != pt ]; then
-    extra=(--photons "$photons" --iterations 0 "${extra[@]}")
+    extra=(--photons "$photons" --iterations "${RUN_ITERATIONS:-0}" "${extra[@]}")
     [ "$dump" = 1 ] && extra+=(--dump "$dir/dump")
   fi
   # shellcheck disable=SC2046  # method_flags is a list of words on purpose
   cmd=("$BIN" render "$scene" $(method_flags "$method") --width "$w" --height "$h" --seconds "$budget" --seed "$seed"
        --exposure "$exposure" --reference "$ref" --stats "$dir/stats.json" --out "$dir/render.exr" --quiet "${extra[@]}")
-  if [ -f "$dir/final.csv" ] && [ "$(cat "$dir/command.txt" 2>/dev/null)" = "${cmd[*]}" ]; then echo "  kept   $dir"; return 0; fi
+  text="$(bin_name "$BIN") ${cmd[*]:1}"
+  if [ -f "$dir/final.csv" ] && [ "$(cat "$dir/command.txt" 2>/dev/null)" = "$text" ]; then echo "  kept   $dir"; return 0; fi
   rm -rf "$dir"; mkdir -p "$dir"
-  echo "${cmd[*]}" > "$dir/command.txt"
+  echo "$text" > "$dir/command.txt"
   t0=$(date +%s)
+  times > "$dir/times.txt"
   "${cmd[@]}" > "$dir/log.txt" 2>&1 || { echo "runs_lib.sh: run failed: $dir (see $dir/log.txt)" >&2; return 1; }
+  cpu0=$(children_cpu_seconds "$dir/times.txt")
+  times > "$dir/times.txt"
+  awk -v a="$cpu0" -v b="$(children_cpu_seconds "$dir/times.txt")" 'BEGIN { printf "%.3f\n", b - a }' > "$dir/cpu_seconds.txt"
+  rm -f "$dir/times.txt"
   # The image at the budget: its error as one more row, if the last
   # iteration was not a checkpoint already. Its render seconds are the sum
   # of the phases (the convergence CSV's seconds also leave the checkpoint
@@ -82,10 +134,34 @@ run_one() {
     [ "$last" = "$iters" ] || echo "$iters,$paths,$secs,$rmse,$relmse"
   } > "$dir/final.csv.tmp"
   mv "$dir/final.csv.tmp" "$dir/final.csv"
-  [ "${KEEP_CHECKPOINTS:-0}" = 1 ] || rm -f "$dir"/render.iter*.exr
+  if [ "${KEEP_CHECKPOINTS:-0}" != 1 ]; then
+    for f in "$dir"/render.iter*.exr; do
+      [ -e "$f" ] || continue
+      i=${f##*.iter}; i=$((10#${i%.exr}))
+      in_list "$i" "${KEEP_ITERATIONS:-}" || rm -f "$f"
+    done
+  fi
   rm -f "$dir/dump/hit_points.csv"  # 40 MB at 640x480; the pipeline does not use it
   echo "  done   $dir ($iters iterations, rmse $rmse, $(( $(date +%s) - t0 )) s)"
 }
+
+# The default R_0 (four pixel footprints) of SCENE_FILE at W x H, in metres:
+# one eye pass and one photon, kept in CACHE (made once).
+#   default_r0 SCENE_FILE W H CACHE
+default_r0() {
+  local scene=$1 w=$2 h=$3 f=$4 tmp
+  if [ ! -s "$f" ]; then
+    tmp=$(mktemp -d)
+    "$BIN" render "$scene" --method ups --photons 1 --iterations 1 --width "$w" --height "$h" --quiet \
+      --stats "$tmp/s.json" --out "$tmp/r.exr" > /dev/null
+    mkdir -p "$(dirname "$f")"
+    json_number "$tmp/s.json" initial_radius > "$f.tmp" && mv "$f.tmp" "$f"
+    rm -rf "$tmp"
+  fi
+  cat "$f"
+}
+# R_0 at FOOTPRINTS pixel footprints, from the default R0 (four of them).
+footprint_radius() { awk -v r="$1" -v k="$2" 'BEGIN { printf "%.9g", r * k / 4 }'; }
 
 # The machine time of runs still to do: "runs seconds" of the job lines on
 # stdin (one run_one argument list per line, DIR first, BUDGET 8th), the

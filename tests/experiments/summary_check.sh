@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # ctest ExperimentTables: the table logic of summarize.sh (equal_time.md,
 # with the path tracer's rows) and of sweep_summary.sh (each method's best
-# setting) on made-up runs whose answers are known by hand: no renderer.
+# setting and its neighbours in the grid) on made-up runs whose answers are
+# known by hand: no renderer.
 #
 #   tests/experiments/summary_check.sh
 set -euo pipefail
@@ -87,10 +88,40 @@ bash "$here/sweep_summary.sh" "$d" > /dev/null 2> "$tmp/sweep.err"
 b=$d/sweep_best.md
 expect "$b" "| ups | 4x, 2 fp | 400 | 0.2 | 2 | 0.4 (0.3-0.5) | 0.6 | 0.67 | 1.11 |" "UPS's best: the lowest mean with every seed"
 expect "$b" "| ours-mh | 0.25x, 2 fp | 400 | 0.2 | 2 | 0.36 (0.35-0.37) | 0.5 | 0.72 | 1.00 |" "ours-mh's best"
-expect "$b" "| pt | - | 0 | - | 2 | 0.9 (0.8-1) | - | - | 2.50 |" "the pt row"
-expect "$b" "Winner, each method at its best: **ours-mh** (RMSE 0.36)." "the winner"
+expect "$b" "| pt | - | 0 | - | 2 | 0.9 (0.8-1) | - | - | 2.50 firm |" "the pt row, firm: its every seed above the winner's"
+expect "$b" "Winner, each method at its best: **ours-mh** (RMSE 0.36, 0.35-0.37 over seeds)." "the winner"
 expect "$b" "0.1 (1 of 2 seeds)" "a setting short of seeds, shown as such"
 [ "$(tail -n +2 "$d/sweep.csv" | wc -l)" = 13 ] || { echo "summary_check.sh: sweep.csv should have 13 finished runs" >&2; fail=1; }
 expect "$d/sweep.csv" "door,5,ups,4,400,2,0.2,1,7,5.000000,0.3,0.5" "a sweep.csv row: the run's last row"
+# 3. sweep_summary.sh, the neighbours of each best cell (issue 27). rapt on
+#    a 3 x 3 grid (factors 1, 4, 16; footprints 1, 2, 4), best at 4x, 2 fp
+#    (0.40, 0.42 -> 0.41): fewer photons 0.61 (1.49x, firm), more 0.5
+#    (1.22x, firm), smaller R_0 0.7 (1.71x, firm), larger R_0 0.41, 0.5 ->
+#    0.455 (1.11x, its 0.41 below the best's 0.42: not firm): inside. ups
+#    wins at 16x, 2 fp (0.3, 0.3), the largest factor, its other sides not
+#    run: open, and the cells that would close it are named.
+d=$tmp/grid
+r=$d/sweep/runs
+mkdir -p "$r"
+printf 'scene\tbudget_seconds\tmethod\tseed\twidth\theight\tphotons\texposure\treference\tdir\tphoton_factor\tfootprints\tradius\n' > "$d/sweep/manifest.tsv"
+grid() {  # method factor footprints rmse_seed1 rmse_seed2
+  sweep_run "$1" "$2" "$3" 1 "$4"; sweep_run "$1" "$2" "$3" 2 "$5"
+}
+grid rapt 1 1 0.9 0.9; grid rapt 1 2 0.6 0.62; grid rapt 1 4 0.8 0.8
+grid rapt 4 1 0.7 0.7; grid rapt 4 2 0.4 0.42; grid rapt 4 4 0.41 0.5
+grid rapt 16 1 0.9 0.9; grid rapt 16 2 0.5 0.5; grid rapt 16 4 0.9 0.9
+grid ups 16 2 0.3 0.3; grid ups 4 2 0.5 0.5
+bash "$here/sweep_summary.sh" "$d" > /dev/null 2> "$tmp/grid.err"
+b=$d/sweep_best.md
+expect "$b" "| rapt | 4x, 2 fp | 400 | 0.2 | 2 | 0.41 (0.4-0.42) | 0.8 | 0.51 | 1.37 firm | photons -: 1.49x firm; photons +: 1.22x firm; R_0 -: 1.71x firm; R_0 +: 1.11x | inside |" "an optimum inside the grid, each neighbour's ratio and firmness"
+expect "$b" "| ups | 16x, 2 fp | 400 | 0.2 | 2 | 0.3 (0.3-0.3) | - | - | 1.00 | photons -: 1.67x firm; photons +: edge; R_0 -: not run; R_0 +: not run | open |" "an optimum on the grid's edge"
+# shellcheck disable=SC2016  # the backquotes are markdown, not a command
+expect "$b" '`SCENES=door METHODS=ups PHOTON_FACTORS=64 FOOTPRINTS=2 BUDGET=5`' "the cell beyond the edge"
+# shellcheck disable=SC2016
+expect "$b" '`SCENES=door METHODS=ups PHOTON_FACTORS=16 FOOTPRINTS=1 BUDGET=5`' "a cell not run"
+refuse "$b" "METHODS=rapt PHOTON_FACTORS" "no cell to run for an optimum inside"
+expect "$d/sweep_best.csv" "door,5,rapt,4,2,400,0.2,2,0.41,0.4,0.42,1" "sweep_best.csv: rapt closed"
+expect "$d/sweep_best.csv" "door,5,ups,16,2,400,0.2,2,0.3,0.3,0.3,0" "sweep_best.csv: ups open"
+
 [ "$fail" = 0 ] && echo "summary_check.sh: summarize.sh and sweep_summary.sh give the answers known by hand"
 exit "$fail"
