@@ -2,7 +2,10 @@
 # The tables and plots of the mechanism at equal iterations
 # (variance_mechanism.sh calls it; it can be rerun alone on finished runs):
 #
-#   tests/experiments/mechanism_report.sh OUT TOOL ITERATIONS MAP_SEED "SCENES" "METHODS" "SEEDS" "CHECKPOINTS" DOOR_REF DARKROOM_REF
+#   tests/experiments/mechanism_report.sh OUT TOOL ITERATIONS MAP_SEED "SCENES" "METHODS" "SEEDS" "CHECKPOINTS" DOOR_REF DARKROOM_REF ["BUDGETS"]
+#
+# BUDGETS: "scene:seconds ..." (e.g. "door:37.5 darkroom:225"), the budgets
+# at which the break-even is also extrapolated (below).
 #
 # Per scene and checkpoint, tests/tools/variance_bins (TOOL) over the seeds'
 # images, with ours' maps of seed MAP_SEED binning the pixels: visual
@@ -22,6 +25,7 @@
 set -euo pipefail
 out=$1 tool=$2 iterations=$3 map_seed=$4 scenes=$5 methods=$6 seeds=$7 checkpoints=$8
 declare -A ref=([door]=$9 [darkroom]=${10})
+budgets=${11:-}
 here=$(dirname "$0")
 # shellcheck source=tests/experiments/runs_lib.sh
 . "$here/runs_lib.sh"
@@ -203,7 +207,16 @@ END {
 
 # The break-even: what a chain iteration may cost for the method to match
 # UPS (and ours to match RAPT) at equal time, from the curves above.
-awk -F, -v last="$last" -v methods="$methods" '
+awk -F, -v last="$last" -v methods="$methods" -v budgets="$budgets" '
+# The MSE of method k at n iterations, extrapolated from the last
+# checkpoint: variance as n^-a, squared bias (less the reference'\''s noise)
+# as n^-b, both from UPS'\''s curves.
+function mse_law(k, n) { return Vl[k] * (n / last) ^ (-a) + Bl[k] * (n / last) ^ (-b) + rn }
+function solve_law(k, target,    lo, hi, mid, i) {
+  lo = 1; hi = 1e9
+  for (i = 0; i < 200; i++) { mid = sqrt(lo * hi); if (mse_law(k, mid) > target) lo = mid; else hi = mid }
+  return mid
+}
 function lerp_n(curve, np, target,    i, a, n1, n2, m1, m2) {
   # The iterations at which the curve (log-log, piecewise linear through
   # its checkpoints, the last segment extended either way) reaches target.
@@ -228,7 +241,8 @@ $3 == "radiance" && $4 == "image" {
   if (!(($1) in sseen)) { sseen[$1] = 1; sl[++ns] = $1 }
   np[k]++; V[k, np[k], 1] = $2; V[k, np[k], 2] = $12; M[k, np[k], 1] = $2; M[k, np[k], 2] = $25
   Mlo[k, np[k], 1] = $2; Mlo[k, np[k], 2] = $26; Mhi[k, np[k], 1] = $2; Mhi[k, np[k], 2] = $27
-  if ($2 == last) { rho[k] = $15; rlo[k] = $16; rhi[k] = $17; mse_last[k] = $25 }
+  if ($2 == last) { rho[k] = $15; rlo[k] = $16; rhi[k] = $17; mse_last[k] = $25; Vl[k] = $12; Braw[k] = $23; RN[$1] = ($24 == "-") ? 0 : $24 }
+  if ($2 != last) { Bprev[k] = $23; Nprev[k] = $2 }
 }
 END {
   nm = split(methods, ml, " ")
@@ -239,13 +253,19 @@ END {
     for (i = 1; i <= np[ku]; i++) if (V[ku, i, 1] >= 64 && V[ku, i, 2] > 0) { x = log(V[ku, i, 1]); y = log(V[ku, i, 2]); sx += x; sy += y; sxx += x * x; sxy += x * y; c++ }
     a = (c >= 2) ? -(c * sxy - sx * sy) / (c * sxx - sx * sx) : 0.7
     p = pp[ku] / rs[ku]
+    rn = RN[sc]
+    b = (Bprev[ku] - rn > 0 && Braw[ku] - rn > 0) ? -log((Braw[ku] - rn) / (Bprev[ku] - rn)) / log(last / Nprev[ku]) : 0
+    for (mi = 1; mi <= nm; mi++) { k = sc SUBSEP ml[mi]; Bl[k] = Braw[k] - rn }
+    budget = ""; nb = split(budgets, bl, " "); for (i = 1; i <= nb; i++) { split(bl[i], kv, ":"); if (kv[1] == sc) budget = kv[2] }
     printf "\n## Break-even, %s\n\n", sc
     printf "The variance of UPS falls as N^-%.3f (least squares over the checkpoints from 64 on; SPPM with Eq. (13): N^-0.7). ", a
     printf "A UPS iteration spends %.1f %% of its time in the photon pass; a chain iteration is modelled as the same per-pixel work plus its photon pass, a chain step costing k UPS paths, so its time over UPS'\''s is T = 1 - p + k p. ", 100 * p
     printf "At equal time a method doing its iterations T times slower runs N / T of them: its variance is rho T^a of UPS'\''s (rho at equal iterations); it matches UPS at T = rho^(-1/a). "
     printf "With the bias (same radii at the same iteration), the MSE break-even is read off the method'\''s own MSE curve: the iterations N* where it reaches UPS'\''s MSE at %s iterations, T = %s / N*.\n\n", last, last
-    print "| method | variance per path over UPS (rho) | CPU time per iteration over UPS (T) | step cost now (UPS paths) | variance at equal time over UPS | break-even T, variance | break-even step, variance | MSE at equal time over UPS (" last " UPS iterations) | break-even step, MSE |"
-    print "|---|---|---|---|---|---|---|---|---|"
+    nu = (budget != "" && cpu[ku] > 0) ? budget / (cpu[ku] / it[ku]) : 0
+    if (nu > 0) printf "Extrapolated to a budget of %s s (UPS doing %.0f iterations at its CPU seconds per iteration): each method'\''s variance and squared bias at %s iterations carried on as N^-%.3f and N^-%.3f (UPS'\''s squared bias, less the reference'\''s noise, from %s to %s iterations), which the radii of Eq. (13) make the same for every method.\n\n", budget, nu, last, a, b, Nprev[ku], last
+    printf "| method | variance per path over UPS (rho) | CPU time per iteration over UPS (T) | step cost now (UPS paths) | variance at equal time over UPS | break-even T, variance | break-even step, variance | MSE at equal time over UPS (%s UPS iterations) | break-even step, MSE |%s\n", last, (nu > 0) ? sprintf(" MSE at equal time, %s s | break-even step, MSE, %s s |", budget, budget) : ""
+    print "|---|---|---|---|---|---|---|---|---|" ((nu > 0) ? "---|---|" : "")
     for (mi = 2; mi <= nm; mi++) {
       k = sc SUBSEP ml[mi]
       if (!(k in rho) || !it[k]) continue
@@ -257,9 +277,11 @@ END {
       ns_ = lerp_n(cu, np[k], target); nlo = lerp_n(ch, np[k], target); nhi = lerp_n(cl, np[k], target)
       mse_eq = lerp_m(cu, np[k], last / T) / target
       kb = (ns_ > 0) ? step(last / ns_) : -1; kblo = (nlo > 0) ? step(last / nlo) : -1; kbhi = (nhi > 0) ? step(last / nhi) : -1
-      printf "| %s | %.3f (%.3f-%.3f) | %.2f | %.2f | %.2f (%.2f-%.2f) | %.2f (%.2f-%.2f) | %.2f (%.2f-%.2f) | %.2f | %s |\n", ml[mi], rho[k], rlo[k], rhi[k], T, step(T),
+      ext = ""
+      if (nu > 0) { tu = mse_law(ku, nu); ext = sprintf(" %.2f | %.2f |", mse_law(k, nu / T) / tu, step(nu / solve_law(k, tu))) }
+      printf "| %s | %.3f (%.3f-%.3f) | %.2f | %.2f | %.2f (%.2f-%.2f) | %.2f (%.2f-%.2f) | %.2f (%.2f-%.2f) | %.2f | %s |%s\n", ml[mi], rho[k], rlo[k], rhi[k], T, step(T),
         rho[k] * T ^ a, rlo[k] * T ^ a, rhi[k] * T ^ a, tb, tblo, tbhi, step(tb), step(tblo), step(tbhi), mse_eq,
-        (kb > 0) ? sprintf("%.2f (%.2f-%.2f)", kb, kblo, kbhi) : "-"
+        (kb > 0) ? sprintf("%.2f (%.2f-%.2f)", kb, kblo, kbhi) : "-", ext
     }
     # Ours against RAPT: the step cost at which ours, at its rho, matches RAPT at RAPT'\''s measured time.
     ko = sc SUBSEP "ours-mh"; kr = sc SUBSEP "rapt"
@@ -270,7 +292,7 @@ END {
       delete cr; for (i = 1; i <= np[kr]; i++) { cr[i, 1] = M[kr, i, 1]; cr[i, 2] = M[kr, i, 2] }
       nr = lerp_m(cr, np[kr], last / Tr)
       ns_ = lerp_n(cu, np[ko], nr)
-      printf "\nOurs against RAPT (RAPT at its measured T = %.2f): ours'\''s variance per path is %.3f of RAPT'\''s; it matches RAPT'\''s variance at equal time at T = %.2f, a chain step of %.2f UPS paths (variance), and RAPT'\''s MSE at T = %s, a step of %s UPS paths (MSE, at %s UPS iterations).\n",
+      printf "\nOurs against RAPT (RAPT at its measured T = %.2f): ours'\'' variance per path is %.3f of RAPT'\''s; it matches RAPT'\''s variance at equal time at T = %.2f, a chain step of %.2f UPS paths (variance), and RAPT'\''s MSE at T = %s, a step of %s UPS paths (MSE, at %s UPS iterations).\n",
         Tr, rho[ko] / rho[kr], tb, step(tb), (ns_ > 0) ? sprintf("%.2f", last / ns_) : "-", (ns_ > 0) ? sprintf("%.2f", step(last / ns_)) : "-", last
     }
   }

@@ -16,9 +16,9 @@
 #
 # scaled: 160x120, Door 12.5K photons per pass, Dark Room 6.25K, R_0 and
 # r_vis the defaults (four pixel footprints), 1024 iterations, seeds 1-16,
-# references scenes/reference-scaled/. Machine time: about 75 s of CPU per
-# seed on the Door and 45 s on the Dark Room (the three methods; measured
-# with the binary of issue 27), 16 seeds about 32 min. quick: 80x60, 64
+# references scenes/reference-scaled/. Machine time: 67 s of CPU per seed
+# on the Door and 35 s on the Dark Room (the three methods; measured with
+# the binary of issue 27), 16 seeds 27 min. quick: 80x60, 64
 # iterations, seeds 1-4, the quick references (a check of the pipeline).
 # Resumes: a finished run is kept (runs_lib.sh); the runs go seed by seed,
 # so a stopped run leaves whole seeds. REPORT_ONLY=1 makes the tables from
@@ -92,34 +92,41 @@ for seed in $SEEDS; do
   done <<<"$SCENE_LINES"
 done
 # Machine time of the runs still to do, from the CPU seconds per iteration
-# of a scaled run (measured: ups, rapt, ours-mh per scene), scaled by pixels
-# times photons.
-todo=$(while read -r dir _ _ w h photons _ _ method _; do
+# measured at the scaled settings (issue 27: Door ups 0.0111, rapt 0.0269,
+# ours-mh 0.0274; Dark Room 0.0077, 0.0130, 0.0133), scaled by pixels
+# times photons for other settings.
+todo=$(while read -r dir scene _ w h photons _ _ method _; do
          [ -f "$dir/final.csv" ] && [ -f "$dir/command.txt" ] && continue
-         echo "$method $w $h $photons"
+         echo "$scene $method $w $h $photons"
        done < "$jobs_file" |
-       awk -v n="$ITERATIONS" '{ c = ($1 == "ups") ? 0.0125 : (($1 == "rapt") ? 0.031 : 0.029)
-                                 s += n * c * ($2 * $3 * $4) / (160 * 120 * 12500); k++ }
+       awk -v n="$ITERATIONS" '{ d = ($1 ~ /door/); c = ($2 == "ups") ? (d ? 0.0111 : 0.0077) : (($2 == "rapt") ? (d ? 0.0269 : 0.0130) : (d ? 0.0274 : 0.0133))
+                                 s += n * c * ($3 * $4 * $5) / (160 * 120 * (d ? 12500 : 6250)); k++ }
                                END { printf "%d %.0f\n", k, s }')
 read -r n_todo todo_seconds <<<"$todo"
 echo "== mechanism ($variant): $(wc -l < "$jobs_file") runs (seeds $SEEDS; scenes $SCENES; methods $METHODS; $ITERATIONS iterations), $n_todo still to do: $(machine_time "$todo_seconds") (estimated)"
 if [ "${DRY_RUN:-0}" = 1 ]; then rm -f "$jobs_file"; exit 0; fi
+t0=$(date +%s)
 if [ "${REPORT_ONLY:-0}" != 1 ]; then
-  check_binary "$OUT"
+  check_binary "$OUT" || { rm -f "$jobs_file"; exit 2; }
   RUN_ITERATIONS=$ITERATIONS KEEP_ITERATIONS=$CHECKPOINTS run_jobs < "$jobs_file"
 fi
 rm -f "$jobs_file"
+runs_wall=$(( $(date +%s) - t0 ))
 
 # The report.
 [ -x "$TOOL" ] || { echo "variance_mechanism.sh: $TOOL not found; build first (make build)" >&2; exit 1; }
-bash "$here/mechanism_report.sh" "$OUT" "$TOOL" "$ITERATIONS" "$MAP_SEED" "$SCENES" "$METHODS" "$SEEDS" "$CHECKPOINTS" "${REF[door]}" "${REF[darkroom]}"
+# The break-even is also extrapolated to each scene's shortest budget.
+budgets=$(awk '{ split($6, b, ","); printf "%s%s:%s", (NR > 1 ? " " : ""), $1, b[1] }' <<<"$SCENE_LINES")
+bash "$here/mechanism_report.sh" "$OUT" "$TOOL" "$ITERATIONS" "$MAP_SEED" "$SCENES" "$METHODS" "$SEEDS" "$CHECKPOINTS" "${REF[door]}" "${REF[darkroom]}" "$budgets"
+# The run information of the runs made (a report alone leaves it).
+[ "${REPORT_ONLY:-0}" = 1 ] && { echo "== done: $OUT/mechanism.md"; exit 0; }
 {
   echo "# Run information (mechanism at equal iterations, $variant)"
   echo
   echo "- command: \`tests/experiments/variance_mechanism.sh $variant\` (JOBS=$JOBS, SEEDS=\"$SEEDS\", ITERATIONS=$ITERATIONS, CHECKPOINTS=\"$CHECKPOINTS\", MAP_SEED=$MAP_SEED)"
   echo "- the binary of every run (binary.txt): \`$(txt_value "$OUT/binary.txt" binary)\`, md5 $(txt_value "$OUT/binary.txt" md5), modified $(txt_value "$OUT/binary.txt" modified), built from: $(sed -n 's/^source: //p' "$OUT/binary.txt"); photonshoot $(awk -F'"' '$2 == "version" { print $4; exit }' "$(run_dir "${SCENES%% *}" ups "${SEEDS%% *}")/stats.json")"
   echo "- the checkout at commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown) when this file was written"
-  echo "- machine: $(nproc) cores, $(uname -m), load average at the end $(cut -d' ' -f1-3 /proc/loadavg); runs at once: $JOBS (each single-threaded)"
+  echo "- machine: $(nproc) cores, $(uname -m), load average at the end $(cut -d' ' -f1-3 /proc/loadavg); runs at once: $JOBS (each single-threaded); $n_todo runs made in $runs_wall s wall clock, $(awk -F, 'NR > 1 && $5 != "-" { s += $5 } END { printf "%.0f", s }' "$OUT/cost.csv") s of CPU for all the runs of the tables (cost.csv)"
   echo "- references: ${REF[door]}, ${REF[darkroom]}"
 } > "$OUT/run_info.md"
 echo "== done: $OUT/mechanism.md"
