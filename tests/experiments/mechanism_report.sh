@@ -343,19 +343,17 @@ set grid ytics
 set key top left
 set style fill solid 0.2
 set boxwidth 0.8
-do for [col=0:2] {
-  if (col == 0) { f = "$out/plots/data/${scene}_V.dat"; set xlabel "decile of V (Eq. 8), seed $map_seed of ours"; set xrange [-0.5:9.5] }
-  if (col == 1) { f = "$out/plots/data/${scene}_m.dat"; set xlabel "decile of m (Eq. 10)"; set xrange [-0.5:9.5] }
-  if (col == 2) { f = "$out/plots/data/${scene}_S.dat"; set xlabel "S (Eq. 9): 0 dense (S = 1), 1 middle, 2 magnified"; set xrange [-0.5:2.5] }
-  set logscale y
+array F[3] = ["$out/plots/data/${scene}_V.dat", "$out/plots/data/${scene}_m.dat", "$out/plots/data/${scene}_S.dat"]
+array L[3] = ["decile of V (Eq. 8), seed $map_seed of ours", "decile of m (Eq. 10)", "S (Eq. 9): 0 dense (S = 1), 1 middle, 2 magnified"]
+array X[3] = [9.5, 9.5, 2.5]
+set logscale y
+do for [col=1:3] {
+  f = F[col]; set xlabel L[col]; set xrange [-0.5:X[col]]
   set ylabel "variance / UPS variance"
   plot f u (\$1-0.1):2:3:4 w yerrorlines lc 1 t "rapt", f u (\$1+0.1):6:7:8 w yerrorlines lc 2 t "ours", 1 w l lc "black" dt 2 notitle
 }
-do for [col=0:2] {
-  if (col == 0) { f = "$out/plots/data/${scene}_V.dat"; set xlabel "decile of V (Eq. 8)"; set xrange [-0.5:9.5] }
-  if (col == 1) { f = "$out/plots/data/${scene}_m.dat"; set xlabel "decile of m (Eq. 10)"; set xrange [-0.5:9.5] }
-  if (col == 2) { f = "$out/plots/data/${scene}_S.dat"; set xlabel "S (Eq. 9)"; set xrange [-0.5:2.5] }
-  set logscale y
+do for [col=1:3] {
+  f = F[col]; set xlabel L[col]; set xrange [-0.5:X[col]]
   set ylabel "photons per pixel / UPS's"
   set y2label "UPS's share of its variance (%)"
   set y2range [0:*]
