@@ -101,9 +101,9 @@ TEST(WideSlabTest, MatchesTheScalarTestLaneByLane) {
     node.children = kBvhWidth;
     Ray ray = stress_ray(rng, boxes[rng.next_u32() % kBvhWidth]);
     SlabRay scalar(ray);
-    WideSlabRay wide(ray);
+    WideSlabRay wide(ray, ray.tmin);
     float entry[kBvhWidth];
-    int mask = wide_slab_test(node, wide, ray.tmin, ray.tmax, entry);
+    int mask = wide_slab_test(node, wide, ray.tmax, entry);
     for (int i = 0; i < kBvhWidth; ++i) {
       Real scalar_entry;
       bool scalar_hit = slab_test(boxes[i], scalar, ray.tmin, ray.tmax, &scalar_entry);
@@ -135,10 +135,10 @@ TEST(WideSlabTest, ZeroDirectionOnAFacePlaneStillOverlaps) {
     r.d = Vec3(1, zero, zero);
     float entry[kBvhWidth];
     int all = (1 << kBvhWidth) - 1;
-    EXPECT_EQ(wide_slab_test(node, WideSlabRay(r), 0, kInfinity, entry), all);
+    EXPECT_EQ(wide_slab_test(node, WideSlabRay(r, 0), kInfinity, entry), all);
     EXPECT_EQ(entry[0], 1.0f);
     r.o.y = 2.5f;  // parallel to the y slab but outside it
-    EXPECT_EQ(wide_slab_test(node, WideSlabRay(r), 0, kInfinity, entry), 0);
+    EXPECT_EQ(wide_slab_test(node, WideSlabRay(r, 0), kInfinity, entry), 0);
   }
 }
 

@@ -54,15 +54,14 @@ template <class VisitLeaf>
 void traverse(const std::vector<BvhWideNode>& nodes, const char* leaves, const Ray& ray,
               const Real& tmax, VisitLeaf visit_leaf) {
   if (nodes.empty()) return;
-  WideSlabRay slab(ray);
-  const float prune_tmin = pruning_tmin(ray.tmin);
+  const WideSlabRay slab(ray, pruning_tmin(ray.tmin));
   PendingChild stack[kWideStackSize];
   int size = 0;
   uint32_t current = 0;
   for (;;) {
     const BvhWideNode& node = nodes[current];
     float entry[kBvhWidth];
-    int hit = wide_slab_test(node, slab, prune_tmin, pruning_tmax(tmax), entry) & ((1 << node.children) - 1);
+    int hit = wide_slab_test(node, slab, pruning_tmax(tmax), entry) & ((1 << node.children) - 1);
     // Push the children hit, sorted as they come so that the nearest is on
     // top (insertion sort: mostly 1 to 3 of them), so that the nearest
     // hit found first shrinks tmax for the rest.
@@ -73,7 +72,7 @@ void traverse(const std::vector<BvhWideNode>& nodes, const char* leaves, const R
       if (c.count == 0)
         prefetch_lines(&nodes[c.offset], sizeof(BvhWideNode));
       else
-        prefetch_lines(leaves + size_t(c.offset) * sizeof(Triangle), 1);
+        prefetch_line(leaves + size_t(c.offset) * sizeof(Triangle));
       int k = size++;
       while (k > base && stack[k - 1].entry < c.entry) {
         stack[k] = stack[k - 1];
@@ -268,8 +267,7 @@ bool any_hit(const std::vector<BvhWideNode>& nodes, const std::vector<TriangleBl
 
 }  // namespace
 
-bool Bvh::intersect(const Ray& ray, Hit* hit) const {
-  if (tier_ == Tier::plain) return intersect_binary_bvh(binary_, scene_triangles_, ray, hit);
+bool Bvh::intersect_wide(const Ray& ray, Hit* hit) const {
   WatertightRay wr;
   if (!make_watertight_ray(ray, &wr)) return false;
   TriangleHit best;
@@ -289,8 +287,7 @@ bool Bvh::intersect(const Ray& ray, Hit* hit) const {
   return true;
 }
 
-bool Bvh::occluded(const Ray& ray) const {
-  if (tier_ == Tier::plain) return occluded_binary_bvh(binary_, scene_triangles_, ray);
+bool Bvh::occluded_wide(const Ray& ray) const {
   WatertightRay wr;
   if (!make_watertight_ray(ray, &wr)) return false;
   if (blocks_.empty()) {

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "geometry/bvh_build.h"
+#include "geometry/bvh_plain.h"
 #include "geometry/bvh_wide.h"
 #include "geometry/hit.h"
 #include "geometry/ray.h"
@@ -38,20 +39,27 @@ class Bvh {
 
   // Closest hit with ray.tmin <= t <= ray.tmax; fills *hit (position,
   // error bound, unit geometric normal) and returns true, or returns false.
-  bool intersect(const Ray& ray, Hit* hit) const;
+  // The tier is picked here, inline, so that each walk stays a function of
+  // its own.
+  bool intersect(const Ray& ray, Hit* hit) const {
+    return tier_ == Tier::fast ? intersect_wide(ray, hit) : intersect_binary_bvh(binary_, scene_triangles_, ray, hit);
+  }
 
   // Any hit with ray.tmin <= t <= ray.tmax (shadow rays: stops at the first).
-  bool occluded(const Ray& ray) const;
+  bool occluded(const Ray& ray) const {
+    return tier_ == Tier::fast ? occluded_wide(ray) : occluded_binary_bvh(binary_, scene_triangles_, ray);
+  }
 
   size_t node_count() const { return nodes_.size(); }  // wide nodes
   size_t triangle_count() const { return triangle_count_; }  // in the tree (degenerate ones excluded)
   Tier tier() const { return tier_; }
 
  private:
+  // The fast tier's walks (bvh.cpp).
+  bool intersect_wide(const Ray& ray, Hit* hit) const;
+  bool occluded_wide(const Ray& ray) const;
+
   Tier tier_;
-  // The plain tier's: the binary tree and the triangles its leaves number.
-  BvhTree binary_;
-  std::vector<Triangle> scene_triangles_;
   // The fast tier's:
   std::vector<BvhWideNode> nodes_;  // the 8-wide tree the queries walk (kBvhWidth)
   // Tree order; in a tree of kBvhBlockLeavesFrom triangles or more, each
@@ -62,6 +70,10 @@ class Bvh {
   std::vector<int32_t> numbers_;        // their triangle numbers
   std::vector<Vec3> normals_;           // their unit_normal, computed once (fill_hit)
   size_t triangle_count_ = 0;
+  // The plain tier's: the binary tree and the triangles its leaves number
+  // (after the fast tier's, which every query of that tier reads).
+  BvhTree binary_;
+  std::vector<Triangle> scene_triangles_;
 };
 
 // The same queries by testing every triangle: the tests' independent check.

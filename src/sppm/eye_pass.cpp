@@ -20,8 +20,11 @@ constexpr int kEyeRouletteStart = 3;
 constexpr int kRayBatch = 64;
 
 // Follows pixel `pixel`'s camera ray (rng already past the pixel's jitter)
-// to its hit point, adding the emission met on the way.
-void trace_eye_path(const RenderContext& ctx, uint64_t pixel, int max_depth, Rng* rng_in, Ray* ray_in,
+// to its hit point, adding the emission met on the way. Both loops below
+// call it; always inlined, so that the fast loop keeps the body it had
+// when it was the only caller (a call per pixel would cost what its
+// batches save).
+[[gnu::always_inline]] inline void trace_eye_path(const RenderContext& ctx, uint64_t pixel, int max_depth, Rng* rng_in, Ray* ray_in,
                     EyePass* out) {
   EyePass& pass = *out;
   Rng& rng = *rng_in;
@@ -75,15 +78,19 @@ EyePass trace_eye_pass(const RenderContext& ctx, uint64_t seed, int64_t iteratio
 
 namespace {
 
-// Pixel (x, y)'s camera ray: its own stream, jittered within the pixel.
-Ray jittered_camera_ray(const CameraRaster& raster, uint64_t iteration_seed, int x, int y, int width, Rng* rng) {
+// Pixel (x, y)'s camera ray: its own stream, jittered within the pixel
+// (always inlined, as trace_eye_path).
+[[gnu::always_inline]] inline Ray jittered_camera_ray(const CameraRaster& raster, uint64_t iteration_seed, int x, int y, int width, Rng* rng) {
   *rng = Rng(iteration_seed, pixel_stream(x, y, width));
   Real jx = rng->uniform(), jy = rng->uniform();
   return camera_ray(raster, Real(x) + jx, Real(y) + jy);
 }
 
+// The raster comes by value to both loops: a local copy, which no store
+// into the pass can alias, so its numbers stay in registers.
+
 // The plain tier's eye pass: one pixel at a time, in pixel order.
-void trace_pixels_one_at_a_time(const RenderContext& ctx, uint64_t iteration_seed, const CameraRaster& raster,
+void trace_pixels_one_at_a_time(const RenderContext& ctx, uint64_t iteration_seed, const CameraRaster raster,
                                 int max_depth, EyePass* pass) {
   for (int y = 0; y < ctx.height; ++y) {
     for (int x = 0; x < ctx.width; ++x) {
@@ -99,7 +106,7 @@ void trace_pixels_one_at_a_time(const RenderContext& ctx, uint64_t iteration_see
 // before any is traced, so that a ray's divides and square root overlap
 // the other rays' instead of waiting behind the previous pixel's BVH walk
 // (notes/speed.md, "Eye pass").
-void trace_pixels_in_batches(const RenderContext& ctx, uint64_t iteration_seed, const CameraRaster& raster,
+void trace_pixels_in_batches(const RenderContext& ctx, uint64_t iteration_seed, const CameraRaster raster,
                              int max_depth, EyePass* pass) {
   Rng rngs[kRayBatch];
   Ray rays[kRayBatch];
