@@ -64,7 +64,8 @@ for scene in door darkroom cornell; do
   "$build/bench_pt" "scenes/$scene.gltf" 128 72 32 5
 done
 echo "== the plain tier's cost: render_seconds with --plain over the default's (median of 3 interleaved rounds)"
-echo "   (the same pixels bit for bit: notes/reading.md; pt 128x72 x 16 paths, SPPM 160x120, 8 iterations)"
+echo "   (the same pixels bit for bit: notes/reading.md; pt 128x72 x 16 paths, SPPM 160x120, 8 iterations,"
+echo "   ours 2 of them UPS)"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 render_seconds() { sed -n 's/.*"render_seconds": \([0-9.e+-]*\).*/\1/p' "$1"; }
@@ -72,6 +73,7 @@ for scene in door darkroom cornell; do
   for method in pt ups rapt ours; do
     case $method in
       pt) args=(--spp 16 --width 128 --height 72) ;;
+      ours) args=(--iterations 8 --preprocess-passes 2 --width 160 --height 120 --photons 12500) ;;  # 6 chain passes
       *) args=(--iterations 8 --width 160 --height 120 --photons 12500) ;;
     esac
     ratios=()
